@@ -1,0 +1,142 @@
+"""Issue records and the one registry of issue codes.
+
+Every problem the library reports is an :class:`Issue` whose ``code`` is a key of :data:`CODES`; the severity
+comes from the registry, so one code always has one severity. ``docs/ISSUES.md`` is generated from this registry
+by :func:`render_markdown` (``python -m sedris_light.issues > docs/ISSUES.md``) and a test fails when they drift.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+Severity = Literal["error", "warning", "info"]
+
+
+@dataclass(frozen=True, slots=True)
+class Code:
+    code: str
+    severity: Severity
+    group: str
+    summary: str
+
+
+def _codes(*rows: tuple[str, Severity, str, str]) -> dict[str, Code]:
+    return {code: Code(code, severity, group, summary) for code, severity, group, summary in rows}
+
+
+CODES: dict[str, Code] = _codes(
+    # -- reading the file
+    ("file-not-found", "error", "file", "The named input does not exist."),
+    ("file-unreadable", "error", "file", "The input exists but cannot be read (permissions, a folder where a file was expected)."),
+    ("file-empty", "error", "file", "The input is empty."),
+    ("file-too-large", "error", "file", "The input is larger than the size limit (`--max-bytes`); it is refused before it is read."),
+    ("no-transmittals", "error", "file", "A folder or glob given as input holds no `*.json` or `*.xml` file."),
+    ("encoding-invalid", "error", "file", "The file is not valid UTF-8."),
+    ("format-unknown", "error", "file", "The file is neither JSON nor XML (judged by its suffix, else by its first character)."),
+    ("json-syntax", "error", "file", "The JSON does not parse; line and column say where."),
+    ("json-duplicate-key", "error", "file", "A JSON object has the same key twice."),
+    ("json-non-finite", "error", "file", "NaN, Infinity or -Infinity appears in the JSON (not JSON, and never a valid value)."),
+    ("xml-syntax", "error", "file", "The XML does not parse; line and column say where."),
+    ("xml-doctype", "error", "file", "The XML has a DOCTYPE or an entity declaration; such files are refused, never expanded or fetched."),
+    ("xml-content", "error", "file", "The XML holds something the encoding does not use (text between elements, a namespace, a processing instruction)."),
+    ("nesting-too-deep", "error", "file", "Objects are nested deeper than the reader accepts."),
+    # -- the transmittal
+    ("root-invalid", "error", "transmittal", "The document is not a transmittal (the JSON root is not an object, the XML root is not `<Transmittal>`)."),
+    ("format-invalid", "error", "transmittal", "`format` is missing or is not `sedris-light/1`."),
+    ("srf-invalid", "error", "transmittal", "`srf` is not `LOCAL_SPACE_RECTANGULAR_3D` or `GEOCENTRIC_3D`."),
+    ("transmittal-invalid", "error", "transmittal", "A top-level member is unknown or has the wrong type (`name`, `objects`)."),
+    # -- objects and classes
+    ("object-invalid", "error", "object", "An object is not shaped as the format says (not an object, no `class`, unknown member, `components` not a list, `id` not a string)."),
+    ("class-unknown", "error", "object", "The class name is not a DRM 4.1 class; a near miss of a modelled class is suggested."),
+    ("class-not-modelled", "warning", "object", "A DRM class that sedris-light does not model; containers are looked through for lights, other objects are skipped (one warning per class and file)."),
+    ("class-not-supported", "error", "object", "Cone_Directional_Light or Blend_Directional_Light: skipping them would export a wrong light."),
+    ("component-unexpected", "error", "object", "A modelled class appears where the DRM does not allow it as a component."),
+    ("component-count", "error", "object", "Too few or too many components of one class (e.g. a Point without its Location_3D)."),
+    ("location-srf-mismatch", "error", "object", "LSR_3D_Location in a GEOCENTRIC_3D transmittal or CC_3D_Location in a LOCAL_SPACE_RECTANGULAR_3D one."),
+    ("id-duplicate", "error", "object", "Two objects share an id; the second is reported."),
+    # -- fields
+    ("field-unknown", "error", "field", "A field that the class does not have."),
+    ("field-missing", "error", "field", "A required field is absent."),
+    ("field-type", "error", "field", "A field value of the wrong type (a string for a number, 1.0 for an integer, \"yes\" for a boolean, a vector of the wrong length)."),
+    ("field-range", "error", "field", "A field value outside its DRM range, or not finite."),
+    ("field-enum", "error", "field", "An enumerant that the field does not have (names are case-sensitive, numeric codes are not accepted)."),
+    # -- associations
+    ("association-unresolved", "error", "association", "An association names an id that no object has."),
+    ("association-class", "error", "association", "An association resolves to an object of the wrong class."),
+    ("association-count", "error", "association", "An object has more or fewer associations than its class allows."),
+    # -- lobes
+    ("vector-not-unit", "error", "lobe", "A Reference_Vector's unit_vector has a length further than 1e-4 from 1."),
+    ("lobe-vectors", "error", "lobe", "A Lobe_Data does not hold exactly one SE_REFVEC_LIGHT_DIRECTION and one SE_REFVEC_VERTICAL_AXIS."),
+    ("lobe-vectors-parallel", "error", "lobe", "LIGHT_DIRECTION and VERTICAL_AXIS are parallel or opposite within 1e-9 rad: no frame exists."),
+    ("lobe-ill-conditioned", "warning", "lobe", "LIGHT_DIRECTION and VERTICAL_AXIS are within 1e-3 rad of parallel: the lobe's roll is ill-conditioned and the accuracy bound does not apply."),
+    ("lobe-width-zero", "warning", "lobe", "A lobe width of 0: DRM 4.1 reads it as an empty lobe (DRM 4.0 and earlier read it as unbounded)."),
+    ("lrp-multiple-directional", "error", "lobe", "More than one directional behaviour in one Light_Rendering_Properties."),
+    # -- colours
+    ("colour-mapping-empty", "error", "colour", "A colour_mapping set is empty."),
+    ("colour-mapping-combined", "error", "colour", "Primary_ or Secondary_Light_Rendering_Behaviour combined with another member."),
+    ("colour-mapping-not-light", "error", "colour", "A light colour mapping on an object without Light_Rendering_Properties."),
+    ("colour-primary-missing", "error", "colour", "A light without a primary colour."),
+    ("colour-primary-multiple", "error", "colour", "A light with more than one primary colour."),
+    ("colour-secondary-multiple", "error", "colour", "A light with more than one secondary colour."),
+    ("colour-index-range", "error", "colour", "A Colour_Index index larger than its Colour_Table_Group's table_size."),
+    ("colour-table-size", "error", "colour", "A Colour_Table whose entry count is not its group's table_size."),
+    ("colour-table-primary", "error", "colour", "A primary_table_index larger than the group's number of tables."),
+    ("primitive-colour-empty", "error", "colour", "A Primitive_Colour with none of Ambient, Diffuse, Emissive, Specular colour."),
+    ("minimum-above-full", "warning", "colour", "minimum_colour_intensity above the primary full intensity: the intensity rises away from the axis."),
+    ("bidirectional-recipe", "warning", "colour", "The DRM's bi-directional recipe (both widths π, invisible_behind, a secondary colour): the secondary colour can never be seen."),
+    # -- information
+    ("point-not-light", "info", "object", "A Point without Light_Rendering_Properties is not a light and is not exported."),
+    # -- the tool itself
+    ("internal-error", "error", "tool", "An unexpected failure while checking this file (a bug); the batch goes on."),
+)
+
+
+@dataclass(frozen=True, slots=True)
+class Issue:
+    code: str
+    severity: Severity
+    message: str
+    pointer: str
+    line: int | None = None
+    column: int | None = None
+
+    def to_dict(self) -> dict:
+        return {"code": self.code, "severity": self.severity, "message": self.message,
+                "pointer": self.pointer, "line": self.line, "column": self.column}
+
+
+def make_issue(code: str, message: str, pointer: str, line: int | None = None,
+               column: int | None = None) -> Issue:
+    """An issue with the severity the registry gives its code (an unknown code is a bug, so KeyError)."""
+    return Issue(code, CODES[code].severity, message, pointer, line, column)
+
+
+def format_issue(path: str | None, issue: Issue) -> str:
+    """One line a person can read: ``file:line:column pointer — severity: message [code]``."""
+    where = path or "<input>"
+    if issue.line is not None:
+        where += f":{issue.line}"
+        if issue.column is not None:
+            where += f":{issue.column}"
+    pointer = issue.pointer if issue.pointer else '""'
+    return f"{where} {pointer} — {issue.severity}: {issue.message} [{issue.code}]"
+
+
+def render_markdown() -> str:
+    """The text of docs/ISSUES.md."""
+    out = ["# Issue codes", "",
+           "Generated from `sedris_light/issues.py` by `python -m sedris_light.issues > docs/ISSUES.md`;",
+           "a test fails when this file and the registry disagree. `--ignore CODE` and `--only CODE` take these names.",
+           ""]
+    group = None
+    for code in CODES.values():
+        if code.group != group:
+            group = code.group
+            out += ["", f"## {group}", "", "| code | severity | meaning |", "|---|---|---|"]
+        out.append(f"| `{code.code}` | {code.severity} | {code.summary} |")
+    return "\n".join(out) + "\n"
+
+
+if __name__ == "__main__":  # pragma: no cover - the docs generator
+    import sys
+    sys.stdout.write(render_markdown())
