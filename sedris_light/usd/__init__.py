@@ -1,0 +1,15 @@
+"""OpenUSD export and import of light points (SPEC 5).
+
+- :func:`write_stage` writes groups of lights (one per input transmittal) to a .usda/.usdc stage;
+- :func:`read_stage` reads such a stage back into a transmittal (SPEC 2's JSON form);
+- :func:`write_ies` writes LM-63-2002 profiles of lobes (optional, for renderers).
+
+The hierarchy, the intensity and colour mapping and the geocentric origin are documented in :mod:`.writer`,
+:mod:`.placement` and :mod:`.reader`.
+"""
+from .errors import UsdExportError, UsdImportError
+from .reader import read_stage, read_stage_groups
+from .writer import LightGroup, LightSamples, StageSummary, write_stage
+
+__all__ = ["LightGroup", "LightSamples", "StageSummary", "UsdExportError", "UsdImportError", "read_stage",
+           "read_stage_groups", "write_stage"]
