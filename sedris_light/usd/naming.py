@@ -11,6 +11,9 @@ from __future__ import annotations
 import re
 
 _NOT_IDENTIFIER = re.compile(r"[^A-Za-z0-9_]")
+# The same mapping for ASCII text as a translate table (str.translate is several times faster than re.sub, and
+# naming runs once per light).
+_ASCII_TO_IDENTIFIER = {c: ("_" if _NOT_IDENTIFIER.match(chr(c)) else chr(c)) for c in range(128)}
 
 #: The fan-out of the light hierarchy: no prim holds more than this many lights (SPEC 5, "about 1,000").
 LIGHTS_PER_CHUNK = 1000
@@ -22,7 +25,7 @@ def make_identifier(text: str) -> str:
     Non-ASCII characters become ``_`` one for one (not byte for byte, unlike ``Tf.MakeValidIdentifier``), a leading
     digit gets a ``_`` in front (kept, not replaced, so ids ``1`` and ``2`` stay distinct), and an empty text is ``_``.
     """
-    name = _NOT_IDENTIFIER.sub("_", text)
+    name = text.translate(_ASCII_TO_IDENTIFIER) if text.isascii() else _NOT_IDENTIFIER.sub("_", text)
     if not name:
         return "_"
     if name[0].isdigit():
