@@ -1,0 +1,580 @@
+"""The checker: the JSON-form tree of a transmittal to the model, with every problem as an issue.
+
+One pass over the tree. Each object's fields are validated by its pydantic ``Fields`` model (types, ranges,
+enumerants, defaults); structure (which components a class may hold, how many), ids, associations and the rules
+of SPEC 3 are checked here. The node models are then constructed from values that are already valid, without a
+second validation (``tests/test_model.py`` checks that re-validating what this builds gives the same model).
+
+Pointers follow SPEC 3's table: a field's mistake at ``…/fields/<field>``, a missing field at ``…/fields``, a
+cardinality or cross-component rule at the object that owns the components, a rule across a light's colours at
+the Point, an association at ``…/associations/<i>``, a duplicate id at the second object.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+from pydantic import TypeAdapter, ValidationError
+
+from . import drm
+from .issues import Issue, make_issue
+from .model import (FIELDS_BY_CLASS, FORMAT, LIGHT_MAPPINGS, NODE_BY_CLASS, SRFS, ColourIndex,
+                    ColourTableGroup, LobeData, Point, ReferenceVector, Transmittal)
+
+#: Deepest object nesting accepted (real transmittals nest about ten levels; DRM aggregates add a few).
+MAX_DEPTH = 64
+_OBJECT_MEMBERS = frozenset(("class", "id", "fields", "components", "associations"))
+_TRANSMITTAL_MEMBERS = frozenset(("format", "name", "srf", "objects"))
+_UNIT_TOLERANCE = 1e-4
+_PARALLEL_ERROR = 1e-9
+_PARALLEL_WARNING = 1e-3
+_COLOUR_DATA = ("Ambient_Colour", "Diffuse_Colour", "Emissive_Colour", "Specular_Colour")
+
+# Components each modelled class may hold: class -> (least, most); None means no upper bound.
+_CHILDREN: dict[str, dict[str, tuple[int, int | None]]] = {
+    "Point": {"Location_3D": (1, 1), "Light_Rendering_Properties": (0, 1), "Colour_Index": (0, None),
+              "Inline_Colour": (0, None)},
+    "Location_3D": {},
+    # The directional count is the Homogeneous-LRP rule, checked with its own code below.
+    "Light_Rendering_Properties": {"Pyramid_Directional_Light": (0, None)},
+    "Pyramid_Directional_Light": {"Lobe_Data": (1, 1), "Location_3D": (0, 1)},
+    "Lobe_Data": {"Reference_Vector": (2, 2)},
+    "Reference_Vector": {"Location_3D": (0, 1)},
+    "Colour_Index": {},
+    "Inline_Colour": {"Primitive_Colour": (1, 1)},
+    "Primitive_Colour": {name: (0, 1) for name in _COLOUR_DATA},
+    **{name: {} for name in _COLOUR_DATA},
+    "Colour_Table_Group": {"Colour_Table": (1, None)},
+    "Colour_Table": {"Primitive_Colour": (1, None)},
+}
+_TOP_LEVEL = ("Point", "Colour_Table_Group")
+
+
+def _canonical(name: str) -> str:
+    return "Location_3D" if name in drm.LOCATION_CLASSES else name
+
+
+def _validator(model: Any):
+    adapter = model if isinstance(model, type) else TypeAdapter(model)
+    core = model.__pydantic_validator__ if isinstance(model, type) else adapter.validator
+    return core.validate_python
+
+
+_VALIDATORS = {name: _validator(model) for name, model in FIELDS_BY_CLASS.items()}
+
+_RANGE_ERRORS = frozenset(("finite_number", "greater_than_equal", "less_than_equal", "greater_than", "less_than"))
+
+
+def _construct(model: type, values: dict, private: dict | None = None):
+    """A model instance from values that are already valid (pydantic's own model_construct is 3x slower)."""
+    obj = model.__new__(model)
+    object.__setattr__(obj, "__dict__", values)
+    object.__setattr__(obj, "__pydantic_fields_set__", set(values))
+    object.__setattr__(obj, "__pydantic_extra__", None)
+    object.__setattr__(obj, "__pydantic_private__", private)
+    return obj
+
+
+@dataclass
+class BuildResult:
+    transmittal: Transmittal | None
+    issues: list[Issue]
+    #: Object members (keys) the walk saw, for the JSON reader's duplicate-key check.
+    members_seen: int = 0
+
+
+@dataclass
+class _Registered:
+    pointer: str
+    cls: str
+    node: Any = None
+
+
+@dataclass
+class _PendingIndex:
+    pointer: str
+    associations: list[str]
+    index: int | None
+
+
+@dataclass
+class _Builder:
+    issues: list[Issue] = field(default_factory=list)
+    srf: str = "LOCAL_SPACE_RECTANGULAR_3D"
+    ids: dict[str, _Registered] = field(default_factory=dict)
+    pending: list[_PendingIndex] = field(default_factory=list)
+    warned: set[str] = field(default_factory=set)
+    members: int = 0
+    top: list[Any] = field(default_factory=list)
+    pyramid_pointers: dict[int, str] = field(default_factory=dict)  # id(node) -> pointer, for Point rules
+
+    def add(self, code: str, message: str, pointer: str) -> None:
+        self.issues.append(make_issue(code, message, pointer))
+
+    # ------------------------------------------------------------------ the transmittal
+
+    def transmittal(self, tree: Any) -> Transmittal | None:
+        if type(tree) is not dict:
+            self.add("root-invalid", f"the document is a JSON {_json_type(tree)}, not a transmittal object", "")
+            return None
+        self.members += len(tree)
+        for key in tree:
+            if key not in _TRANSMITTAL_MEMBERS:
+                self.add("transmittal-invalid", f"unknown member {key!r} (a transmittal has format, name, srf, "
+                         "objects)", f"/{_escape(key)}")
+        fmt = tree.get("format")
+        if fmt != FORMAT:
+            self.add("format-invalid", "format is missing (it must be \"sedris-light/1\")" if fmt is None
+                     else f"format is {_short(fmt)}, not \"sedris-light/1\"", "/format")
+        srf = tree.get("srf", "LOCAL_SPACE_RECTANGULAR_3D")
+        if srf not in SRFS:
+            self.add("srf-invalid", f"srf is {_short(srf)}; it must be LOCAL_SPACE_RECTANGULAR_3D or GEOCENTRIC_3D",
+                     "/srf")
+        else:
+            self.srf = srf
+        name = tree.get("name", "")
+        if type(name) is not str:
+            self.add("transmittal-invalid", f"name must be a string, not a JSON {_json_type(name)}", "/name")
+        objects = tree.get("objects", [])
+        if type(objects) is not list:
+            self.add("transmittal-invalid", f"objects must be a list, not a JSON {_json_type(objects)}", "/objects")
+            objects = []
+        for i, raw in enumerate(objects):
+            self.container_item(raw, f"/objects/{i}", 1, at_top=True)
+        self.resolve_colour_indices()
+        if any(i.severity == "error" for i in self.issues):
+            return None
+        return _construct(Transmittal, {"format": FORMAT, "name": name, "srf": self.srf, "objects": self.top})
+
+    def container_item(self, raw: Any, pointer: str, depth: int, at_top: bool) -> None:
+        """An object at the top level or inside a DRM container: keep Points and groups, look through containers."""
+        cls, node = self.object(raw, pointer, depth, parent=None)
+        if cls in _TOP_LEVEL:
+            if node is not None:
+                self.top.append(node)
+        elif cls is not None and drm.classify(cls) == "modelled" and at_top:
+            self.add("component-unexpected", f"{cls} cannot stand at the top level (only Point, Colour_Table_Group "
+                     "and DRM containers can)", pointer)
+
+    # ------------------------------------------------------------------ one object
+
+    def object(self, raw: Any, pointer: str, depth: int, parent: str | None) -> tuple[str | None, Any]:
+        """Check one object and its subtree; return its canonical class name and its node (None on errors)."""
+        if type(raw) is not dict:
+            self.add("object-invalid", f"a component must be a JSON object, not a JSON {_json_type(raw)}", pointer)
+            return None, None
+        self.members += len(raw)
+        cls = raw.get("class")
+        spec = _SPECS.get(cls)  # type: ignore[arg-type]
+        if spec is not None and depth <= MAX_DEPTH and _OBJECT_MEMBERS.issuperset(raw):
+            return spec.canonical, self.modelled(raw, pointer, depth, cls, spec)
+        return self.unusual_object(raw, pointer, depth, parent, cls)
+
+    def unusual_object(self, raw: dict, pointer: str, depth: int, parent: str | None,
+                       cls: Any) -> tuple[str | None, Any]:
+        """The rare cases, kept off the common path: bad members, no class, deep nesting, unmodelled classes."""
+        if depth > MAX_DEPTH:
+            self.add("nesting-too-deep", f"objects nested deeper than {MAX_DEPTH} levels", pointer)
+            return None, None
+        if type(cls) is not str:
+            self.add("object-invalid", "object has no class" if cls is None else
+                     f"class must be a string, not a JSON {_json_type(cls)}", pointer)
+            return None, None
+        for key in raw:
+            if key not in _OBJECT_MEMBERS:
+                self.add("object-invalid", f"unknown member {_short(key)} (an object has class, id, fields, "
+                         "components, associations)", f"{pointer}/{_escape(key)}")
+        kind = drm.classify(cls)
+        if kind == "unknown":
+            hint = drm.suggest(cls)
+            self.add("class-unknown", f"{_short(cls)} is not a DRM 4.1 class" +
+                     (f"; did you mean {hint}?" if hint else ""), pointer)
+            return None, None
+        if kind == "modelled":
+            spec = _SPECS[cls]
+            return spec.canonical, self.modelled(raw, pointer, depth, cls, spec, members_ok=False)
+        self.register_id(raw, pointer, cls)
+        if kind == "not-supported" and parent == "Light_Rendering_Properties":
+            self.add("class-not-supported", f"{cls} is not supported yet; skipping it would export a wrong light",
+                     pointer)
+            return cls, None
+        if cls not in self.warned:
+            self.warned.add(cls)
+            what = "looked through for lights" if parent is None else "skipped with its components"
+            self.add("class-not-modelled", f"{cls} is not modelled by sedris-light; {what}", pointer)
+        if parent is None:
+            self.look_through(raw, pointer, depth)
+        return cls, None
+
+    def look_through(self, raw: dict, pointer: str, depth: int) -> None:
+        components = raw.get("components", [])
+        if type(components) is list:
+            for i, child in enumerate(components):
+                self.container_item(child, f"{pointer}/components/{i}", depth + 1, at_top=False)
+
+    def register_id(self, raw: dict, pointer: str, cls: str) -> bool:
+        ident = raw["id"] if "id" in raw else None
+        if ident is None and "id" not in raw:
+            return True
+        if type(ident) is not str or not ident:
+            self.add("object-invalid", "id must be a non-empty string", f"{pointer}/id")
+            return False
+        first = self.ids.get(ident)
+        if first is not None:
+            self.add("id-duplicate", f"id {_short(ident)} is already used by the object at {first.pointer}", pointer)
+            return False
+        self.ids[ident] = _Registered(pointer, cls)
+        return True
+
+    def modelled(self, raw: dict, pointer: str, depth: int, cls: str, spec: "_ClassSpec",
+                 members_ok: bool = True) -> Any:
+        ok = members_ok
+        if "id" in raw:
+            ok = self.register_id(raw, pointer, cls) and ok
+        if spec.srf is not None and spec.srf != self.srf:
+            self.add("location-srf-mismatch", f"{cls} belongs in a {spec.srf} transmittal, this one is {self.srf}",
+                     pointer)
+            ok = False
+        values = raw["fields"] if "fields" in raw else _EMPTY
+        if type(values) is dict:
+            self.members += len(values)
+            try:
+                fields = spec.validate(values)
+            except ValidationError as exc:
+                self.field_errors(exc, pointer, cls)
+                fields, ok = None, False
+        else:
+            self.add("object-invalid", f"fields must be an object, not a JSON {_json_type(values)}",
+                     f"{pointer}/fields")
+            fields, ok = None, False
+
+        nodes: list[Any] = []
+        children: list[tuple[str, Any, str]] = []  # (canonical class, node, pointer)
+        components = raw["components"] if "components" in raw else _EMPTY_LIST
+        if type(components) is not list:
+            self.add("object-invalid", f"components must be a list, not a JSON {_json_type(components)}",
+                     f"{pointer}/components")
+            components, ok = _EMPTY_LIST, False
+        allowed = spec.allowed
+        counts: dict[str, int] = {}
+        for i, child in enumerate(components):
+            child_pointer = f"{pointer}/components/{i}"
+            child_cls, node = self.object(child, child_pointer, depth + 1, spec.canonical)
+            if child_cls in allowed:
+                if node is None:
+                    ok = False
+                else:
+                    nodes.append(node)
+                children.append((child_cls, node, child_pointer))
+                counts[child_cls] = counts.get(child_cls, 0) + 1
+            elif child_cls is None:
+                ok = False
+            elif child_cls in _SPECS:
+                self.add("component-unexpected", f"{cls} cannot hold a {child_cls} (at {child_pointer})", pointer)
+                ok = False
+        for child_cls, least, most in spec.bounds:
+            n = counts.get(child_cls, 0)
+            if n < least or (most is not None and n > most):
+                self.add("component-count", f"{cls} must hold {_cardinality(least, most)} {child_cls}, "
+                         f"it holds {n}", pointer)
+                ok = False
+
+        associations = raw["associations"] if "associations" in raw else _EMPTY_LIST
+        if associations:
+            if type(associations) is not list or any(type(a) is not str or not a for a in associations):
+                self.add("object-invalid", "associations must be a list of ids", f"{pointer}/associations")
+                associations, ok = _EMPTY_LIST, False
+            elif spec.canonical != "Colour_Index":
+                self.add("association-count", f"{cls} takes no associations", pointer)
+                ok = False
+        if spec.rule is not None and fields is not None:
+            outcome = spec.rule(self, raw, pointer, fields, children, associations)
+            if outcome is False:
+                ok = False
+            elif outcome is not None:
+                fields = outcome  # a rule may normalise values (Reference_Vector)
+        if not ok:
+            return None
+        node = spec.model.__new__(spec.model)
+        _set(node, "__dict__", {"id": raw.get("id"), "associations": associations, "class_": cls,
+                                "fields": fields, "components": nodes})
+        _set(node, "__pydantic_fields_set__", spec.fields_set)
+        _set(node, "__pydantic_extra__", None)
+        if spec.canonical == "Point":
+            _set(node, "__pydantic_private__", {"_pointer": pointer})
+        else:
+            _set(node, "__pydantic_private__", None)
+            if spec.canonical == "Pyramid_Directional_Light":
+                self.pyramid_pointers[id(node)] = pointer
+        if "id" in raw:
+            self.ids[raw["id"]].node = node
+        return node
+
+    def field_errors(self, exc: ValidationError, pointer: str, cls: str) -> None:
+        seen: set[tuple[str, str]] = set()
+        for error in exc.errors(include_url=False):
+            loc = [part for part in error["loc"] if not (isinstance(part, str) and part.startswith("SE_COLRMOD_"))]
+            kind = error["type"]
+            name = str(loc[0]) if loc else ""
+            if kind == "missing" or kind == "union_tag_not_found":
+                missing = name or "colour_model"
+                code, where, message = "field-missing", f"{pointer}/fields", \
+                    f"{cls} requires field {missing!r}"
+            elif kind == "union_tag_invalid":
+                code, where = "field-enum", f"{pointer}/fields/colour_model"
+                message = f"colour_model: {_short(error['input'].get('colour_model'))} is not one of " \
+                          "SE_COLRMOD_RGB, SE_COLRMOD_CMY, SE_COLRMOD_HSV"
+            elif kind == "extra_forbidden":
+                code, where, message = "field-unknown", f"{pointer}/fields/{_escape(name)}", \
+                    f"{cls} has no field {name!r}"
+            else:
+                code = ("field-enum" if kind == "literal_error" else
+                        "field-range" if kind in _RANGE_ERRORS else "field-type")
+                where = f"{pointer}/fields/{_escape(name)}"
+                message = f"{name}: {error['msg']} (got {_short(error.get('input'))})"
+            if (code, where) not in seen:
+                seen.add((code, where))
+                self.add(code, message, where)
+
+    # ------------------------------------------------------------------ across objects
+
+    def resolve_colour_indices(self) -> None:
+        for pending in self.pending:
+            for j, ref in enumerate(pending.associations):
+                target = self.ids.get(ref)
+                where = f"{pending.pointer}/associations/{j}"
+                if target is None:
+                    self.add("association-unresolved", f"no object has id {_short(ref)}", where)
+                elif target.cls != "Colour_Table_Group":
+                    self.add("association-class", f"{_short(ref)} is a {target.cls}; a Colour_Index is associated "
+                             "to a Colour_Table_Group", where)
+                elif isinstance(target.node, ColourTableGroup) and pending.index is not None:
+                    size = target.node.fields.table_size
+                    if pending.index > size:
+                        self.add("colour-index-range", f"index {pending.index} is beyond table_size {size} of "
+                                 f"{_short(ref)}", f"{pending.pointer}/fields/index")
+
+
+# ---------------------------------------------------------------------------------------------------- rules
+# Each rule sees an object whose own fields are valid, with its children; it returns False when the object is
+# invalid, or replacement fields, or None.
+
+def _reference_vector(b: _Builder, raw, pointer, fields, children, associations):
+    x, y, z = fields.unit_vector
+    length = math.sqrt(x * x + y * y + z * z)
+    if not abs(length - 1.0) <= _UNIT_TOLERANCE:
+        b.add("vector-not-unit", f"unit_vector has length {length!r}; it must be 1 within {_UNIT_TOLERANCE}",
+              f"{pointer}/fields/unit_vector")
+        return False
+    return _construct(type(fields), {"vector_type": fields.vector_type,
+                                     "unit_vector": [x / length, y / length, z / length]})
+
+
+def _lobe_data(b: _Builder, raw, pointer, fields, children, associations):
+    for name in ("horizontal_width", "vertical_width"):
+        if getattr(fields, name) == 0.0:
+            b.add("lobe-width-zero", f"{name} is 0: DRM 4.1 reads it as an empty lobe (DRM 4.0 read 0 as "
+                  "unbounded)", f"{pointer}/fields/{name}")
+    vectors = [node for cls, node, _ in children if cls == "Reference_Vector"]
+    if len(vectors) != 2 or any(v is None for v in vectors):
+        return None
+    types = sorted(v.fields.vector_type for v in vectors)
+    if types != ["SE_REFVEC_LIGHT_DIRECTION", "SE_REFVEC_VERTICAL_AXIS"]:
+        b.add("lobe-vectors", "Lobe_Data must hold one SE_REFVEC_LIGHT_DIRECTION and one SE_REFVEC_VERTICAL_AXIS "
+              f"Reference_Vector, it holds {', '.join(types)}", pointer)
+        return False
+    f = next(v for v in vectors if v.fields.vector_type == "SE_REFVEC_LIGHT_DIRECTION").fields.unit_vector
+    u = next(v for v in vectors if v.fields.vector_type == "SE_REFVEC_VERTICAL_AXIS").fields.unit_vector
+    angle = _angle_between(f, u)
+    off_parallel = min(angle, math.pi - angle)
+    if off_parallel < _PARALLEL_ERROR:
+        b.add("lobe-vectors-parallel", f"LIGHT_DIRECTION and VERTICAL_AXIS are {off_parallel:.3g} rad from "
+              "parallel: no frame exists", pointer)
+        return False
+    if off_parallel < _PARALLEL_WARNING:
+        b.add("lobe-ill-conditioned", f"LIGHT_DIRECTION and VERTICAL_AXIS are {off_parallel:.3g} rad from "
+              "parallel: the lobe's roll is ill-conditioned", pointer)
+    return None
+
+
+def _angle_between(a, c) -> float:
+    # atan2 of |a x c| and a . c keeps its digits near 0 and near pi, where acos of the dot product loses them.
+    cross = (a[1] * c[2] - a[2] * c[1], a[2] * c[0] - a[0] * c[2], a[0] * c[1] - a[1] * c[0])
+    return math.atan2(math.sqrt(sum(v * v for v in cross)), sum(p * q for p, q in zip(a, c)))
+
+
+def _light_rendering_properties(b: _Builder, raw, pointer, fields, children, associations):
+    directional = [cls for cls, _, _ in children if cls in drm.DIRECTIONAL]
+    if len(directional) > 1:
+        b.add("lrp-multiple-directional", "a Light_Rendering_Properties holds at most one directional behaviour, "
+              f"this one holds {len(directional)} ({', '.join(directional)})", pointer)
+        return False
+    return None
+
+
+def _primitive_colour(b: _Builder, raw, pointer, fields, children, associations):
+    if not any(cls in _COLOUR_DATA for cls, _, _ in children):
+        b.add("primitive-colour-empty", "a Primitive_Colour needs at least one of Ambient_Colour, Diffuse_Colour, "
+              "Emissive_Colour, Specular_Colour", pointer)
+        return False
+    return None
+
+
+def _colour_mapping(b: _Builder, pointer: str, mapping: list[str]) -> bool:
+    where = f"{pointer}/fields/colour_mapping"
+    if not mapping:
+        b.add("colour-mapping-empty", "colour_mapping must not be empty", where)
+        return False
+    if len(set(mapping)) != len(mapping):
+        b.add("field-type", "colour_mapping is a set: a member appears twice", where)
+        return False
+    if len(mapping) > 1 and any(m in LIGHT_MAPPINGS for m in mapping):
+        b.add("colour-mapping-combined", "a light colour mapping (Primary_/Secondary_Light_Rendering_Behaviour) "
+              "cannot be combined with other members", where)
+        return False
+    return True
+
+
+def _inline_colour(b: _Builder, raw, pointer, fields, children, associations):
+    return None if _colour_mapping(b, pointer, fields.colour_mapping) else False
+
+
+def _colour_index(b: _Builder, raw, pointer, fields, children, associations):
+    ok = _colour_mapping(b, pointer, fields.colour_mapping)
+    if len(associations) != 1:
+        b.add("association-count", f"a Colour_Index is associated to exactly 1 Colour_Table_Group, this one to "
+              f"{len(associations)}", pointer)
+        ok = False
+    b.pending.append(_PendingIndex(pointer, associations, fields.index))
+    return None if ok else False
+
+
+def _colour_table_group(b: _Builder, raw, pointer, fields, children, associations):
+    tables = [(node, child_pointer) for cls, node, child_pointer in children if cls == "Colour_Table"]
+    ok = True
+    if fields.primary_table_index > len(tables):
+        b.add("colour-table-primary", f"primary_table_index {fields.primary_table_index} is beyond the "
+              f"{len(tables)} Colour_Table(s) of the group", f"{pointer}/fields/primary_table_index")
+        ok = False
+    for table, table_pointer in tables:
+        if table is not None and len(table.entries) != fields.table_size:
+            b.add("colour-table-size", f"a Colour_Table of this group must hold table_size = {fields.table_size} "
+                  f"Primitive_Colour, this one holds {len(table.entries)}", table_pointer)
+            ok = False
+    return None if ok else False
+
+
+def _point(b: _Builder, raw, pointer, fields, children, associations):
+    lrp = next((node for cls, node, _ in children if cls == "Light_Rendering_Properties"), None)
+    has_lrp = any(cls == "Light_Rendering_Properties" for cls, _, _ in children)
+    colours = [(node, child_pointer) for cls, node, child_pointer in children
+               if cls in ("Colour_Index", "Inline_Colour") and node is not None]
+    if not has_lrp:
+        for node, child_pointer in colours:
+            if any(m in LIGHT_MAPPINGS for m in node.fields.colour_mapping):
+                b.add("colour-mapping-not-light", "a light colour mapping on a Point without "
+                      "Light_Rendering_Properties", f"{child_pointer}/fields/colour_mapping")
+                return False
+        b.add("point-not-light", "this Point has no Light_Rendering_Properties, so it is not a light", pointer)
+        return None
+    primaries = [(n, p) for n, p in colours if n.fields.colour_mapping == ["Primary_Light_Rendering_Behaviour"]]
+    secondaries = [(n, p) for n, p in colours if n.fields.colour_mapping == ["Secondary_Light_Rendering_Behaviour"]]
+    ok = True
+    if not primaries:
+        b.add("colour-primary-missing", "this light has no colour with colour_mapping "
+              "[Primary_Light_Rendering_Behaviour]", pointer)
+        ok = False
+    elif len(primaries) > 1:
+        b.add("colour-primary-multiple", f"this light has {len(primaries)} primary colours; it takes one", pointer)
+        ok = False
+    if len(secondaries) > 1:
+        b.add("colour-secondary-multiple", f"this light has {len(secondaries)} secondary colours; it takes at most "
+              "one", pointer)
+        ok = False
+    if not ok or lrp is None:
+        return None if ok else False
+    pyramid = lrp.pyramid
+    if pyramid is not None:
+        primary = primaries[0][0]
+        full = primary.fields.intensity_level if isinstance(primary, ColourIndex) else 1.0
+        minimum = pyramid.fields.minimum_colour_intensity
+        if minimum > full:
+            b.add("minimum-above-full", f"minimum_colour_intensity {minimum!r} is above the primary full intensity "
+                  f"{full!r}: the intensity rises away from the axis",
+                  f"{b.pyramid_pointers[id(pyramid)]}/fields/minimum_colour_intensity")
+        lobe = pyramid.lobe.fields
+        if (secondaries and pyramid.fields.invisible_behind and
+                abs(lobe.horizontal_width - math.pi) <= 1e-9 and abs(lobe.vertical_width - math.pi) <= 1e-9):
+            b.add("bidirectional-recipe", "the DRM's bi-directional recipe (widths π, invisible_behind, a secondary "
+                  "colour): the secondary colour can never be seen", pointer)
+    return None
+
+
+_RULES_BY_CLASS = {
+    "Reference_Vector": _reference_vector, "Lobe_Data": _lobe_data,
+    "Light_Rendering_Properties": _light_rendering_properties, "Primitive_Colour": _primitive_colour,
+    "Inline_Colour": _inline_colour, "Colour_Index": _colour_index, "Colour_Table_Group": _colour_table_group,
+    "Point": _point,
+}
+
+
+@dataclass(frozen=True)
+class _ClassSpec:
+    """What the walk needs to know of one modelled class, computed once."""
+    canonical: str
+    model: type
+    validate: Any
+    allowed: frozenset[str]
+    bounds: tuple[tuple[str, int, int | None], ...]
+    rule: Any
+    srf: str | None            # the only SRF this class may appear in (the concrete locations)
+    fields_set: set[str]
+
+
+def _spec(name: str) -> _ClassSpec:
+    canonical = _canonical(name)
+    children = _CHILDREN[canonical]
+    # A Light_Rendering_Properties counts the unsupported directional behaviours too (Homogeneous LRP rule).
+    allowed = frozenset(children) | (frozenset(drm.NOT_SUPPORTED) if canonical == "Light_Rendering_Properties"
+                                     else frozenset())
+    return _ClassSpec(canonical, NODE_BY_CLASS[name], _VALIDATORS[name], allowed,
+                      tuple((c, least, most) for c, (least, most) in children.items()
+                            if least > 0 or most is not None),
+                      _RULES_BY_CLASS.get(canonical), drm.LOCATION_SRF.get(name),
+                      {"id", "associations", "class_", "fields", "components"})
+
+
+_SPECS: dict[str, _ClassSpec] = {name: _spec(name) for name in NODE_BY_CLASS}
+_EMPTY: dict = {}
+_EMPTY_LIST: list = []
+_set = object.__setattr__
+
+
+def _cardinality(least: int, most: int | None) -> str:
+    if most is None:
+        return f"at least {least}"
+    if least == most:
+        return f"exactly {least}"
+    return f"at most {most}" if least == 0 else f"{least} to {most}"
+
+
+def _json_type(value: Any) -> str:
+    return {dict: "object", list: "array", str: "string", bool: "boolean", int: "number", float: "number",
+            type(None): "null"}.get(type(value), type(value).__name__)
+
+
+def _short(value: Any, limit: int = 60) -> str:
+    text = repr(value)
+    return text if len(text) <= limit else text[:limit - 1] + "…"
+
+
+def _escape(token: str) -> str:
+    return token.replace("~", "~0").replace("/", "~1")
+
+
+def build(tree: Any) -> BuildResult:
+    """Check a JSON-form tree; the model when it has no errors, and every issue found."""
+    builder = _Builder()
+    transmittal = builder.transmittal(tree)
+    return BuildResult(transmittal, builder.issues, builder.members)

@@ -1,0 +1,63 @@
+"""Adapters for the two encodings of ``sedris-light/1``: a plain module per format behind a small registry.
+
+Each adapter module has ``read(data: bytes) -> RawDocument`` (bytes to the JSON-form tree of SPEC 2, with a way to
+locate a pointer in the source) and ``write(tree) -> bytes`` (the JSON-form tree back to that encoding).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+from ..issues import Issue
+
+Location = tuple[int | None, int | None]
+
+
+@dataclass
+class RawDocument:
+    """A parsed file before validation: the JSON-form tree, and how to find a pointer's line and column."""
+    tree: Any
+    encoding: str
+    locate: Callable[[str], Location]
+    issues: list[Issue] = field(default_factory=list)
+    #: Checks, once the tree has been walked, a property the fast parse could not (JSON: duplicate keys).
+    #: Called with the number of object members the walk saw; returns issues.
+    verify: Callable[[int], list[Issue]] | None = None
+
+
+class ReadFailure(Exception):
+    """The file cannot be turned into a tree; ``issue`` says why and where."""
+
+    def __init__(self, issue: Issue):
+        super().__init__(issue.message)
+        self.issue = issue
+
+
+def adapter_for(path: str | Path, data: bytes):
+    """The adapter module for a file: by suffix, else by its first non-blank character."""
+    from . import json_format, xml_format
+    suffix = Path(path).suffix.lower()
+    if suffix == ".json":
+        return json_format
+    if suffix == ".xml":
+        return xml_format
+    head = data.lstrip(b"\xef\xbb\xbf \t\r\n")[:1]
+    if head in (b"{", b"["):
+        return json_format
+    if head == b"<":
+        return xml_format
+    return None
+
+
+def by_name(name: str):
+    """``json`` or ``xml`` to its adapter module."""
+    from . import json_format, xml_format
+    return {"json": json_format, "xml": xml_format}[name]
+
+
+def line_column(text: str, offset: int) -> Location:
+    """1-based line and column of a character offset."""
+    line = text.count("\n", 0, offset) + 1
+    column = offset - (text.rfind("\n", 0, offset) + 1) + 1
+    return line, column

@@ -1,0 +1,234 @@
+"""The JSON encoding: strict, safe reading and writing.
+
+Reading refuses what JSON parsers usually let through: NaN and Infinity, duplicate keys, invalid UTF-8, nesting
+deep enough to exhaust the stack. A UTF-8 byte-order mark is accepted. Values that overflow to infinity
+(``1e999``) parse as floats and are refused by the model's finiteness check, so they are reported at their field.
+
+Duplicate keys are found without slowing the common case: the C parser builds plain dicts (a later key silently
+wins), the builder counts the members it saw, and only when the text holds more ``:`` than that (colons inside
+strings, a skipped subtree, or a duplicate) is the file parsed again with a hook that checks every object.
+Line and column for an issue are found the same lazy way: a second, position-recording parse, only when a file
+has issues to report.
+"""
+from __future__ import annotations
+
+import json
+import json.decoder
+import json.scanner
+import re
+from typing import Any
+
+from ..issues import Issue, make_issue
+from . import Location, RawDocument, ReadFailure, line_column
+
+_BOM = b"\xef\xbb\xbf"
+_CONSTANT = re.compile(r"(?<![\w\"])(-?Infinity|NaN)(?![\w\"])")
+
+
+class _NonFinite(ValueError):
+    pass
+
+
+def _reject_constant(name: str):
+    raise _NonFinite(name)
+
+
+def decode_text(data: bytes) -> str:
+    """UTF-8 (an optional byte-order mark stripped), or a ReadFailure that says where it breaks."""
+    if data.startswith(_BOM):
+        data = data[len(_BOM):]
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        prefix = data[:exc.start].decode("utf-8", errors="replace")
+        line, column = line_column(prefix, len(prefix))
+        raise ReadFailure(make_issue("encoding-invalid", f"invalid UTF-8 at byte {exc.start}", "",
+                                     line, column)) from None
+
+
+def read(data: bytes) -> RawDocument:
+    text = decode_text(data)
+    try:
+        tree = json.loads(text, parse_constant=_reject_constant)
+    except _NonFinite as exc:
+        match = _CONSTANT.search(text)
+        line, column = line_column(text, match.start()) if match else (None, None)
+        raise ReadFailure(make_issue("json-non-finite", f"{exc} is not a JSON number and never a valid value",
+                                     "", line, column)) from None
+    except json.JSONDecodeError as exc:
+        raise ReadFailure(make_issue("json-syntax", f"JSON does not parse: {exc.msg}", "",
+                                     exc.lineno, exc.colno)) from None
+    except RecursionError:
+        raise ReadFailure(make_issue("nesting-too-deep", "JSON nested too deeply to read", "")) from None
+    except ValueError as exc:  # e.g. an integer literal with more digits than Python converts
+        raise ReadFailure(make_issue("json-syntax", f"JSON does not parse: {exc}", "")) from None
+
+    locator = _LazyLocator(text)
+    return RawDocument(tree=tree, encoding="json", locate=locator.locate,
+                       verify=lambda members_seen: _verify_keys(text, members_seen, locator))
+
+
+def write(tree: Any) -> bytes:
+    """Pretty JSON, one object per line group; floats in their shortest round-trip form."""
+    return (json.dumps(tree, indent=1, ensure_ascii=False, allow_nan=False) + "\n").encode("utf-8")
+
+
+# --------------------------------------------------------------------------------------------- positions
+
+class _PositionedDict(dict):
+    """A dict that remembers where it starts and where each of its keys is, and the keys seen twice."""
+    __slots__ = ("start", "key_offsets", "duplicates")
+
+
+class _PositionedList(list):
+    __slots__ = ("start", "item_offsets")
+
+
+def _positioned_parse(text: str) -> Any:
+    """Parse with the pure-Python scanner, recording offsets of every object, key and list item."""
+    decoder = json.JSONDecoder(parse_constant=_reject_constant)
+    pending_keys: list[list[tuple[str, int]]] = []
+
+    def parse_object(s_and_end, strict, scan_once, object_hook, object_pairs_hook, memo=None):
+        s, end = s_and_end
+        keys: list[tuple[str, int]] = []
+        pending_keys.append(keys)
+        try:
+            pairs, end_out = json.decoder.JSONObject(s_and_end, strict, scan_once, None, list, memo)
+        finally:
+            pending_keys.pop()
+        result = _PositionedDict()
+        result.start = end - 1
+        result.key_offsets = {}
+        result.duplicates = []
+        # Key offsets: each key's quote, found in order from the object's start (keys appear in order).
+        cursor = end
+        for key, value in pairs:
+            where = _find_key(s, key, cursor)
+            if key in result:
+                result.duplicates.append((key, where))
+            else:
+                result.key_offsets[key] = where
+            result[key] = value
+            cursor = max(cursor, where + 1)
+            cursor = _after_value(value, cursor)
+        return result, end_out
+
+    def parse_array(s_and_end, scan_once):
+        s, end = s_and_end
+        items, end_out = json.decoder.JSONArray(s_and_end, scan_once)
+        result = _PositionedList(items)
+        result.start = end - 1
+        result.item_offsets = [getattr(item, "start", None) for item in items]
+        return result, end_out
+
+    decoder.parse_object = parse_object
+    decoder.parse_array = parse_array
+    decoder.memo = {}
+    decoder.scan_once = json.scanner.py_make_scanner(decoder)
+    return decoder.decode(text)
+
+
+def _find_key(text: str, key: str, start: int) -> int:
+    quoted = json.dumps(key)
+    where = text.find(quoted, start)
+    if where < 0:
+        where = text.find('"', start)
+    return where
+
+
+def _after_value(value: Any, cursor: int) -> int:
+    # Skip past a nested container so that the next key search does not match a key inside it.
+    start = getattr(value, "start", None)
+    if start is None:
+        return cursor
+    return max(cursor, _end_of(value))
+
+
+def _end_of(value: Any) -> int:
+    """The largest offset recorded inside a positioned container (a lower bound of its end)."""
+    best = getattr(value, "start", 0)
+    if isinstance(value, dict):
+        for key, child in value.items():
+            best = max(best, value.key_offsets.get(key, best), _end_of(child) if hasattr(child, "start") else 0)
+    elif isinstance(value, list):
+        for child in value:
+            if hasattr(child, "start"):
+                best = max(best, _end_of(child))
+    return best
+
+
+class _LazyLocator:
+    """Maps pointers to line and column, parsing the text a second time on first use."""
+
+    def __init__(self, text: str):
+        self.text = text
+        self._tree: Any = None
+
+    def tree(self) -> Any:
+        if self._tree is None:
+            self._tree = _positioned_parse(self.text)
+        return self._tree
+
+    def locate(self, pointer: str) -> Location:
+        try:
+            node = self.tree()
+        except (ValueError, RecursionError):
+            return None, None
+        offset = getattr(node, "start", None)
+        for token in _tokens(pointer):
+            if isinstance(node, dict):
+                if token not in node:
+                    break
+                offset = node.key_offsets.get(token, offset)
+                node = node[token]
+            elif isinstance(node, list):
+                if not token.isdigit() or int(token) >= len(node):
+                    break
+                node = node[int(token)]
+                item_offset = getattr(node, "start", None)
+                if item_offset is not None:
+                    offset = item_offset
+            else:
+                break
+        return line_column(self.text, offset) if offset is not None else (None, None)
+
+
+def _tokens(pointer: str) -> list[str]:
+    if not pointer:
+        return []
+    return [t.replace("~1", "/").replace("~0", "~") for t in pointer.split("/")[1:]]
+
+
+# -------------------------------------------------------------------------------------------- duplicates
+
+def _verify_keys(text: str, members_seen: int, locator: _LazyLocator) -> list[Issue]:
+    """Duplicate keys, checked exactly only when a cheap count cannot rule them out."""
+    if text.count(":") <= members_seen:
+        return []
+    try:
+        tree = locator.tree()
+    except (ValueError, RecursionError):
+        return []
+    issues: list[Issue] = []
+    _collect_duplicates(tree, "", text, issues)
+    return issues
+
+
+def _collect_duplicates(node: Any, pointer: str, text: str, issues: list[Issue]) -> None:
+    stack = [(node, pointer)]
+    while stack:
+        node, pointer = stack.pop()
+        if isinstance(node, dict):
+            for key, offset in getattr(node, "duplicates", ()):
+                line, column = line_column(text, offset)
+                issues.append(make_issue("json-duplicate-key", f"key {key!r} appears more than once in this object",
+                                         f"{pointer}/{_escape(key)}", line, column))
+            stack.extend((child, f"{pointer}/{_escape(key)}") for key, child in node.items())
+        elif isinstance(node, list):
+            stack.extend((child, f"{pointer}/{i}") for i, child in enumerate(node))
+    issues.sort(key=lambda i: (i.line or 0, i.column or 0))
+
+
+def _escape(token: str) -> str:
+    return token.replace("~", "~0").replace("/", "~1")

@@ -1,0 +1,236 @@
+"""The XML encoding: the element is the class, fields are attributes, components are child elements in order.
+
+Safety first: a DOCTYPE or entity declaration is refused (checked explicitly, and the parser is configured never to
+load a DTD, expand an entity or touch the network). Attribute values are converted to typed values by the field
+types that the model declares, with SPEC 2's grammar: booleans ``SE_TRUE``/``SE_FALSE``/``true``/``false``, integers
+as decimal digits with an optional sign, reals in the JSON number grammar, vectors and sets space-separated. A value
+outside the grammar is kept as its string, so the model reports it as a type error at its field, the same issue
+(code and pointer) that the JSON encoding gives.
+"""
+from __future__ import annotations
+
+import re
+import typing
+from functools import lru_cache
+from typing import Any
+
+from lxml import etree
+
+from ..issues import Issue, make_issue
+from . import RawDocument, ReadFailure
+from .json_format import decode_text
+
+_NUMBER = re.compile(r"-?(?:0|[1-9][0-9]*)(?:\.[0-9]+)?(?:[eE][+-]?[0-9]+)?\Z")
+_INTEGER = re.compile(r"[+-]?[0-9]+\Z")
+_BOOLEANS = {"SE_TRUE": True, "SE_FALSE": False, "true": True, "false": False}
+_RESERVED = ("id", "associations")
+_DECLARATION = re.compile(rb"<!\s*(DOCTYPE|ENTITY)", re.IGNORECASE)
+_FIRST_ELEMENT = re.compile(rb"<[A-Za-z_:\x80-\xff]")
+
+_PARSER_OPTIONS = dict(resolve_entities=False, no_network=True, load_dtd=False, dtd_validation=False,
+                       huge_tree=False, remove_comments=True, remove_pis=True, collect_ids=False)
+
+
+def _parser() -> etree.XMLParser:
+    return etree.XMLParser(**_PARSER_OPTIONS)
+
+
+def parse(data: bytes) -> etree._Element:
+    """The root element of safe XML, or a ReadFailure."""
+    decode_text(data)  # invalid UTF-8 is reported the same way in both encodings
+    if data.startswith(b"\xef\xbb\xbf"):
+        data = data[3:]
+    # A DOCTYPE (and with it any entity declaration) can only stand in the prolog, before the first element.
+    first_element = _FIRST_ELEMENT.search(data)
+    match = _DECLARATION.search(data, 0, first_element.start() if first_element else len(data))
+    if match:
+        line = data.count(b"\n", 0, match.start()) + 1
+        raise ReadFailure(make_issue("xml-doctype", "XML with a DOCTYPE or an entity declaration is refused "
+                                     "(never expanded or fetched)", "", line, None))
+    try:
+        root = etree.fromstring(data, _parser())
+    except etree.XMLSyntaxError as exc:
+        line, column = (exc.position if exc.position else (None, None))
+        message = str(exc.msg if hasattr(exc, "msg") else exc)
+        code = "nesting-too-deep" if "depth" in message.lower() else "xml-syntax"
+        if "entity" in message.lower():
+            code = "xml-doctype"
+        raise ReadFailure(make_issue(code, f"XML does not parse: {message}", "", line, column or None)) from None
+    docinfo = root.getroottree().docinfo
+    if docinfo.doctype or docinfo.internalDTD is not None or docinfo.externalDTD is not None:
+        raise ReadFailure(make_issue("xml-doctype", "XML with a DOCTYPE is refused", "", 1, None))
+    return root
+
+
+def read(data: bytes) -> RawDocument:
+    root = parse(data)
+    issues: list[Issue] = []
+    if root.tag != "Transmittal":
+        raise ReadFailure(make_issue("root-invalid", f"the root element is <{_tag_name(root)}>, not <Transmittal>",
+                                     "", root.sourceline, None))
+    tree: dict[str, Any] = {}
+    for name, value in root.items():
+        tree[name] = value
+    _check_text(root, "", issues)
+    tree["objects"] = [_element_to_object(child, f"/objects/{i}", issues, 1)
+                       for i, child in enumerate(_children(root))]
+    return RawDocument(tree=tree, encoding="xml", locate=lambda pointer: _locate(root, pointer), issues=issues)
+
+
+_MAX_DEPTH = 200
+
+
+def _element_to_object(element: etree._Element, pointer: str, issues: list[Issue], depth: int) -> dict:
+    if depth > _MAX_DEPTH:
+        raise ReadFailure(make_issue("nesting-too-deep", f"objects nested deeper than {_MAX_DEPTH}", pointer,
+                                     element.sourceline, None))
+    name = _tag_name(element)
+    if not isinstance(element.tag, str) or element.tag.startswith("{"):
+        issues.append(make_issue("xml-content", f"element <{name}> is in a namespace; the format uses none",
+                                 pointer, element.sourceline, None))
+    obj: dict[str, Any] = {"class": name}
+    kinds = field_kinds(name)
+    fields: dict[str, Any] = {}
+    for key, value in element.items():
+        if key == "id":
+            obj["id"] = value
+        elif key == "associations":
+            obj["associations"] = value.split(" ") if value else []
+        else:
+            fields[key] = _convert(value, kinds.get(key))
+    if fields:
+        obj["fields"] = fields
+    children = _children(element)
+    if children:
+        obj["components"] = [_element_to_object(child, f"{pointer}/components/{i}", issues, depth + 1)
+                             for i, child in enumerate(children)]
+    if element.text and element.text.strip() or any(c.tail and c.tail.strip() for c in children):
+        _check_text(element, pointer, issues)
+    return obj
+
+
+def _children(element: etree._Element) -> list[etree._Element]:
+    return [c for c in element if isinstance(c.tag, str)]
+
+
+def _check_text(element: etree._Element, pointer: str, issues: list[Issue]) -> None:
+    texts = [element.text] + [c.tail for c in element]
+    if any(t and t.strip() for t in texts):
+        issues.append(make_issue("xml-content", f"<{_tag_name(element)}> holds text; values are attributes",
+                                 pointer, element.sourceline, None))
+
+
+def _tag_name(element: etree._Element) -> str:
+    tag = element.tag if isinstance(element.tag, str) else str(element.tag)
+    return etree.QName(tag).localname if tag.startswith("{") else tag
+
+
+def _convert(text: str, kind: str | None) -> Any:
+    """A typed value for a known field kind; the string itself when it is outside the grammar."""
+    if kind == "real":
+        return float(text) if _NUMBER.match(text) else text
+    if kind == "bool":
+        return _BOOLEANS.get(text, text)
+    if kind == "int":
+        return int(text) if _INTEGER.match(text) and len(text) < 4000 else text
+    if kind == "vector":
+        parts = text.split(" ")
+        if all(_NUMBER.match(p) for p in parts):
+            return [float(p) for p in parts]
+        return text
+    if kind == "set":
+        return text.split(" ") if text else []
+    return text
+
+
+@lru_cache(maxsize=None)
+def field_kinds(class_name: str) -> dict[str, str]:
+    """Field name -> ``real``/``bool``/``int``/``vector``/``set``/``str`` for a modelled class, from the model."""
+    from ..model import FIELDS_BY_CLASS
+    model = FIELDS_BY_CLASS.get(class_name)
+    if model is None:
+        return {}
+    kinds: dict[str, str] = {}
+    for member in _union_members(model):
+        for name, info in member.model_fields.items():
+            kinds[name] = _kind(info.annotation)
+    return kinds
+
+
+def _union_members(model: Any) -> list[Any]:
+    if isinstance(model, type):
+        return [model]
+    args = typing.get_args(model)  # Annotated[Union[...], ...]
+    union = args[0] if args else model
+    return list(typing.get_args(union))
+
+
+def _kind(annotation: Any) -> str:
+    if annotation is bool:
+        return "bool"
+    if annotation is int:
+        return "int"
+    if annotation is float:
+        return "real"
+    origin = typing.get_origin(annotation)
+    if origin is list:
+        (item,) = typing.get_args(annotation)
+        item = typing.get_args(item)[0] if typing.get_origin(item) is typing.Annotated else item
+        return "vector" if item is float else "set"
+    return "str"
+
+
+# ------------------------------------------------------------------------------------------------ locate
+
+def _locate(root: etree._Element, pointer: str) -> tuple[int | None, int | None]:
+    element = root
+    tokens = pointer.split("/")[1:] if pointer else []
+    i = 0
+    while i < len(tokens):
+        token = tokens[i]
+        if token in ("objects", "components") and i + 1 < len(tokens) and tokens[i + 1].isdigit():
+            children = _children(element)
+            index = int(tokens[i + 1])
+            if index >= len(children):
+                break
+            element = children[index]
+            i += 2
+            continue
+        break  # fields/…, associations/…, id, class: all on this element
+    return element.sourceline, None
+
+
+# ------------------------------------------------------------------------------------------------- write
+
+def write(tree: dict) -> bytes:
+    """The JSON-form tree as XML (SPEC 2); reals in their shortest round-trip form."""
+    root = etree.Element("Transmittal")
+    for key in ("format", "name", "srf"):
+        if key in tree:
+            root.set(key, str(tree[key]))
+    for obj in tree.get("objects", []):
+        _object_to_element(root, obj)
+    body = etree.tostring(root, pretty_print=True, encoding="UTF-8", xml_declaration=True)
+    return body
+
+
+def _object_to_element(parent: etree._Element, obj: dict) -> None:
+    element = etree.SubElement(parent, obj["class"])
+    if obj.get("id") is not None:
+        element.set("id", obj["id"])
+    if obj.get("associations"):
+        element.set("associations", " ".join(obj["associations"]))
+    for key, value in (obj.get("fields") or {}).items():
+        element.set(key, _format_value(value))
+    for child in obj.get("components", []):
+        _object_to_element(element, child)
+
+
+def _format_value(value: Any) -> str:
+    if isinstance(value, bool):
+        return "SE_TRUE" if value else "SE_FALSE"
+    if isinstance(value, float):
+        return repr(value)
+    if isinstance(value, (list, tuple)):
+        return " ".join(_format_value(v) for v in value)
+    return str(value)

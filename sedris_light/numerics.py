@@ -1,0 +1,585 @@
+"""The numerical core of SPEC 4: what an observer sees of one light.
+
+Pure functions over float64 numpy arrays; everything per light is derived from a :class:`~sedris_light.lights.Light`.
+
+* :func:`light_frame` builds the frame (r, u, f), correctly rounded (see there for why that matters).
+* :func:`frame_components` and :func:`plane_angles` give (x, y, z) and (h, v) for observer positions.
+* :func:`observer_intensity` gives intensity and colour source for observer positions. It is the fast path: a fused
+  compiled kernel (numba) that never computes an angle where a comparison of tangents decides, see
+  "How the kernel decides" below. :func:`observer_intensity_numpy` is the same semantics written literally in numpy
+  (atan2 of every sample, then the rules); it is the cross-check in the tests and the "plain numpy" method of the
+  benchmarks.
+* :func:`angle_intensity` gives the same for plane-angle pairs (h, v) given directly.
+
+Colour sources are small integer codes: :data:`SOURCE_NONE` (0), :data:`SOURCE_PRIMARY` (1),
+:data:`SOURCE_SECONDARY` (2); :data:`SOURCE_NAMES` maps them to the SPEC 6 names.
+
+How the kernel decides (per axis, c = |x| or |y|, half-width a, T = tan(a)), with h = atan2(c, z) in [0, pi]:
+
+* a == 0: never inside (|h| < 0 is false): DRM 4.1 reads a width of 0 as an empty lobe.
+* 0 < a < pi/2 (every double up to fl(pi/2), which is below pi/2): inside iff c < T*z, or c == 0 and z == 0
+  (atan2(0, 0) is 0). No z <= 0 sample with c > 0 is inside, as |h| >= pi/2 there.
+* pi/2 < a < pi (up to fl(pi), which is below pi, so a width of 2*pi lands here): |h| <= pi/2 < a when z >= 0;
+  behind, |h| = pi - atan(c/|z|) < a iff c > tan(pi - a)*|z| = T*z (T < 0 and z < 0). For a = fl(pi) only a
+  sliver c < 1.2e-16*|z| straight behind stays outside, exactly as |h| < fl(pi) says.
+* a > pi (not a valid width, kept total): always inside.
+
+Since atan2 angles lie in [-pi, pi], "|h| < a" is the whole test at every width; the cases above only say which
+comparison of tangents computes it. The rounding of T*z moves the decision by a few ulps of the angle, far inside
+the 1e-12 rad that SPEC 4 allows around a lobe edge. Inside the lobe the intensity needs max(|h|/a, |v|/b), which
+needs angles; with use_full_intensity it needs none. For a true pyramid (both half-widths below pi/2) the kernel
+computes only the angle that gives the maximum (one atan instead of two): equal half-widths compare c directly;
+otherwise a cheap arctangent with a proven error bound picks the axis, and only where the two ratios are too close
+to call are both computed.
+
+Accuracy (SPEC 4): the frame is correctly rounded and w = P - L is formed before rotating, so each frame component
+carries an absolute error of a few ulps of |w|, and each angle a few 1e-16 rad. The intensity inside a lobe has
+slope (full - min)/a per radian, so its error is about 2e-16*(full - min)/a: within 1e-12 for every half-width
+above about 2e-4 rad. Narrower lobes are narrower than the rounding of the observer's direction itself.
+"""
+from __future__ import annotations
+
+import decimal
+import math
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+
+from .errors import EvaluationError
+from .lights import Light
+
+SOURCE_NONE = 0
+SOURCE_PRIMARY = 1
+SOURCE_SECONDARY = 2
+SOURCE_NAMES = ("none", "primary", "secondary")
+
+#: Samples per block that the kernel classifies in one vectorised pass before it revisits the block's inside
+#: samples; the block's inputs (3 x 8 bytes a sample) then are still in L2 cache for the second pass. Measured on
+#: the development machine (benchmarks/eval_bench.py --chunks): 1024 to 16384 are all within 2%; 4096 is in the middle.
+DEFAULT_CHUNK = 4096
+#: Chunk of the plain-numpy reference: its temporaries (about a dozen float64 arrays) stay in L2 at this size.
+NUMPY_CHUNK = 16384
+#: Below this many samples the serial kernel is used: starting threads costs more than it saves.
+PARALLEL_MIN_SAMPLES = 1 << 18
+
+_HALF_PI = math.pi / 2    # fl(pi/2), the value atan2 returns for a direction in the plane z = 0
+_PI = math.pi             # fl(pi), below pi: so is every valid half-width
+
+# Per-axis decision modes (see the module docstring).
+_EMPTY, _NARROW, _WIDE, _FULL = 0, 1, 2, 3
+# The kernel marks inside samples whose intensity still needs the falloff with this code, then replaces it.
+_PENDING = 3
+
+
+# ------------------------------------------------------------------------------------------------------- the frame
+
+def light_frame(direction: Sequence[float], vertical_axis: Sequence[float]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The light's frame (r, u, f) of SPEC 4, each a float64 array of 3, every component correctly rounded.
+
+    f = direction/|direction|, r = normalise(f x vertical_axis), u = r x f. Computed in 60-digit decimal arithmetic
+    from the binary64 inputs and rounded once at the end: in binary64, f x V loses digits to cancellation as V nears
+    f (relative error eps/sin(angle)), and r, u would be neither unit nor orthogonal to the last ulps. Costs about
+    50 microseconds per light.
+
+    Raises :class:`EvaluationError` when no frame exists (a zero direction, or the two vectors exactly parallel).
+    """
+    with decimal.localcontext() as ctx:
+        ctx.prec = 60
+        d = [decimal.Decimal(float(c)) for c in direction]
+        vert = [decimal.Decimal(float(c)) for c in vertical_axis]
+        if not all(c.is_finite() for c in d + vert):
+            raise EvaluationError("the light direction and vertical axis must be finite")
+        d_norm = sum(c * c for c in d).sqrt()
+        if d_norm == 0:
+            raise EvaluationError("the light direction is the zero vector: the light has no frame")
+        # r is along d x V whatever |d| is, so use the inputs as they are and normalise once.
+        right = _cross(d, vert)
+        right_norm = sum(c * c for c in right).sqrt()
+        if right_norm == 0:
+            raise EvaluationError("the light direction and vertical axis are parallel: the light has no frame")
+        up = _cross(right, d)              # (d x V) x d, of length |d x V| * |d| since the two are orthogonal
+        up_norm = right_norm * d_norm
+        f = np.array([float(c / d_norm) for c in d])
+        r = np.array([float(c / right_norm) for c in right])
+        u = np.array([float(c / up_norm) for c in up])
+    return r, u, f
+
+
+def _cross(a, b):
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+# ------------------------------------------------------------------------------------------------ input handling
+
+def _as_xyz(x, y=None, z=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Observer positions as three float64 arrays: given as x, y, z arrays or as one N x 3 array."""
+    if y is None and z is None:
+        positions = np.asarray(x, dtype=np.float64)
+        if positions.ndim != 2 or positions.shape[1] != 3:
+            raise EvaluationError(f"observer positions must be an N x 3 array, not of shape {positions.shape}")
+        return positions[:, 0], positions[:, 1], positions[:, 2]
+    if y is None or z is None:
+        raise EvaluationError("give observer positions as x, y and z arrays, or as one N x 3 array")
+    xs, ys, zs = (np.asarray(c, dtype=np.float64) for c in (x, y, z))
+    if xs.ndim != 1 or xs.shape != ys.shape or xs.shape != zs.shape:
+        raise EvaluationError(f"x, y and z must be 1-D arrays of one length, not of shapes "
+                              f"{xs.shape}, {ys.shape}, {zs.shape}")
+    return xs, ys, zs
+
+
+def _raise_at_light(light: Light, index: int) -> None:
+    err = EvaluationError(f"observer sample {index} (counting from 0) is at the light's position "
+                          f"{tuple(light.position)}: it sees the light from no direction")
+    err.sample_index = index
+    raise err
+
+
+def _first_at_light(light: Light, xs, ys, zs) -> int:
+    lx, ly, lz = light.position
+    hits = np.flatnonzero((xs == lx) & (ys == ly) & (zs == lz))
+    return int(hits[0]) if hits.size else -1
+
+
+@dataclass(frozen=True, slots=True)
+class _Outside:
+    """What a sample outside the lobe (and not hidden) shows: one value and one colour source for the light."""
+    intensity: float
+    source: int
+
+
+def _outside(light: Light) -> _Outside:
+    minimum = light.minimum_colour_intensity
+    if light.secondary is not None:
+        # The seed: "If a secondary colour exists, it is seen outside the lobe", at min, or at its own full
+        # intensity when min is 0.
+        return _Outside(light.secondary.full_intensity if minimum == 0 else minimum, SOURCE_SECONDARY)
+    if minimum == 0:
+        return _Outside(0.0, SOURCE_NONE)
+    return _Outside(minimum, SOURCE_PRIMARY)
+
+
+def _axis_mode(half_width: float) -> int:
+    if half_width <= 0:
+        return _EMPTY
+    if half_width <= _HALF_PI:
+        return _NARROW
+    if half_width <= _PI:
+        return _WIDE
+    return _FULL
+
+
+def _range_squared(light: Light) -> float:
+    # +inf disables the test without a branch in the kernel: no squared distance exceeds it.
+    rng = light.light_extinguishing_range
+    return rng * rng if rng > 0 else math.inf
+
+
+# ------------------------------------------------------------------------------------------- frame and angles
+
+def frame_components(light: Light, x, y=None, z=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(x, y, z) of SPEC 4 for observer positions: w = P - L on r, u and f, a -0.0 made +0.0.
+
+    For an omnidirectional light (no lobe) there is no frame: raises :class:`EvaluationError`.
+    """
+    if light.lobe is None:
+        raise EvaluationError(f"light {light.source_id} is omnidirectional: it has no frame")
+    xs, ys, zs = _as_xyz(x, y, z)
+    return _components(light.position, light_frame(light.lobe.light_direction, light.lobe.vertical_axis), xs, ys, zs)
+
+
+def _components(position, frame, xs, ys, zs):
+    r, u, f = frame
+    lx, ly, lz = position
+    dx, dy, dz = xs - lx, ys - ly, zs - lz
+    # The sums in this order are the kernel's, so both round alike; "+ 0.0" turns -0.0 into +0.0 (SPEC 4), which
+    # keeps atan2(0, -0.0) = pi away from a sample in the plane.
+    fx = dx * r[0] + dy * r[1] + dz * r[2] + 0.0
+    fy = dx * u[0] + dy * u[1] + dz * u[2] + 0.0
+    fz = dx * f[0] + dy * f[1] + dz * f[2] + 0.0
+    return fx, fy, fz
+
+
+def plane_angles(light: Light, x, y=None, z=None) -> tuple[np.ndarray, np.ndarray]:
+    """Plane angles h = atan2(x, z), v = atan2(y, z) of observer positions, radians in [-pi, pi].
+
+    NaN for an omnidirectional light, which has no frame (SPEC 4: its h and v are null). Raises
+    :class:`EvaluationError` for an observer at the light's position.
+    """
+    xs, ys, zs = _as_xyz(x, y, z)
+    bad = _first_at_light(light, xs, ys, zs)
+    if bad >= 0:
+        _raise_at_light(light, bad)
+    if light.lobe is None:
+        return np.full(xs.shape, np.nan), np.full(xs.shape, np.nan)
+    fx, fy, fz = frame_components(light, xs, ys, zs)
+    return np.arctan2(fx, fz), np.arctan2(fy, fz)
+
+
+# --------------------------------------------------------------------------------------- angle pairs (h, v)
+
+def check_angle_pairs(h, v) -> np.ndarray:
+    """Validate plane-angle pairs per SPEC 4; return the mask of pairs that lie behind the light's plane.
+
+    Each angle must be within [-pi, pi] (fl(pi), the double nearest pi, included). Both |h|, |v| < pi/2 is in front;
+    both > pi/2 is behind; a pair with an angle of exactly +-fl(pi/2) lies in the plane z = 0 (the limit of a
+    direction whose z goes to 0 with the other angle's tangent fixed), so the other angle may be anything in range.
+    Any other pair (one angle in front, the other behind) is no direction: :class:`EvaluationError` naming the first
+    such pair's index.
+    """
+    h = np.asarray(h, dtype=np.float64)
+    v = np.asarray(v, dtype=np.float64)
+    if h.shape != v.shape or h.ndim != 1:
+        raise EvaluationError(f"h and v must be 1-D arrays of one length, not of shapes {h.shape}, {v.shape}")
+    ah, av = np.abs(h), np.abs(v)
+    in_range = (ah <= _PI) & (av <= _PI)          # NaN fails both comparisons
+    if not in_range.all():
+        k = int(np.flatnonzero(~in_range)[0])
+        err = EvaluationError(f"angle sample {k} (counting from 0) ({h[k]!r}, {v[k]!r}) is outside [-pi, pi]")
+        err.sample_index = k
+        raise err
+    in_plane = (ah == _HALF_PI) | (av == _HALF_PI)
+    front = (ah < _HALF_PI) & (av < _HALF_PI)
+    behind = (ah > _HALF_PI) & (av > _HALF_PI)
+    ok = front | behind | in_plane
+    if not ok.all():
+        k = int(np.flatnonzero(~ok)[0])
+        err = EvaluationError(f"angle sample {k} (counting from 0) ({h[k]!r}, {v[k]!r}) is no direction: one angle "
+                              f"is in front of the light's plane (|angle| < pi/2), the other behind it (> pi/2)")
+        err.sample_index = k
+        raise err
+    return behind
+
+
+def angle_intensity(light: Light, h, v) -> tuple[np.ndarray, np.ndarray]:
+    """Intensity and colour source (uint8 codes) for plane-angle pairs given directly (no distance, no range)."""
+    behind = check_angle_pairs(h, v)
+    h = np.asarray(h, dtype=np.float64)
+    v = np.asarray(v, dtype=np.float64)
+    if light.lobe is None:
+        return np.full(h.shape, light.primary.full_intensity), np.full(h.shape, SOURCE_PRIMARY, np.uint8)
+    intensity, source = _rules_from_angles(light, np.abs(h), np.abs(v))
+    if light.invisible_behind:
+        intensity[behind] = 0.0
+        source[behind] = SOURCE_NONE
+    return intensity, source
+
+
+def _rules_from_angles(light: Light, ah: np.ndarray, av: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """SPEC 4's inside / outside rules from |h| and |v|, literally (no hiding)."""
+    lobe = light.lobe
+    a = lobe.horizontal_width / 2
+    b = lobe.vertical_width / 2
+    full = light.primary.full_intensity
+    minimum = light.minimum_colour_intensity
+    outside = _outside(light)
+    inside = (ah < a) & (av < b)
+    if light.use_full_intensity:
+        inside_value = np.full(ah.shape, full)
+    else:
+        with np.errstate(divide="ignore", invalid="ignore"):   # a or b of 0 has no inside sample to divide
+            inside_value = minimum + (1.0 - np.maximum(ah / a, av / b)) * (full - minimum)
+    intensity = np.where(inside, inside_value, outside.intensity)
+    source = np.where(inside, np.uint8(SOURCE_PRIMARY), np.uint8(outside.source)).astype(np.uint8)
+    return intensity, source
+
+
+# ---------------------------------------------------------------------------------- observers: plain numpy
+
+def observer_intensity_numpy(light: Light, x, y=None, z=None, *, chunk: int = NUMPY_CHUNK
+                             ) -> tuple[np.ndarray, np.ndarray]:
+    """SPEC 4 for observer positions, written literally in numpy (atan2 of every sample), chunked.
+
+    Same results as :func:`observer_intensity` (within an ulp or two of the angles); the reference it is tested
+    against and the "plain numpy" method of the benchmarks.
+    """
+    xs, ys, zs = _as_xyz(x, y, z)
+    n = xs.shape[0]
+    intensity = np.empty(n)
+    source = np.empty(n, np.uint8)
+    bad = _first_at_light(light, xs, ys, zs)
+    if bad >= 0:
+        _raise_at_light(light, bad)
+    lx, ly, lz = light.position
+    range_sq = _range_squared(light)
+    frame = None if light.lobe is None else light_frame(light.lobe.light_direction, light.lobe.vertical_axis)
+    for lo in range(0, n, chunk):
+        hi = min(lo + chunk, n)
+        dx, dy, dz = xs[lo:hi] - lx, ys[lo:hi] - ly, zs[lo:hi] - lz
+        far = dx * dx + dy * dy + dz * dz > range_sq
+        if light.lobe is None:
+            value = np.full(hi - lo, light.primary.full_intensity)
+            code = np.full(hi - lo, SOURCE_PRIMARY, np.uint8)
+            hidden = far
+        else:
+            fx, fy, fz = _components(light.position, frame, xs[lo:hi], ys[lo:hi], zs[lo:hi])
+            value, code = _rules_from_angles(light, np.abs(np.arctan2(fx, fz)), np.abs(np.arctan2(fy, fz)))
+            hidden = far | (light.invisible_behind & (fz < 0))
+        value[hidden] = 0.0
+        code[hidden] = SOURCE_NONE
+        intensity[lo:hi] = value
+        source[lo:hi] = code
+    return intensity, source
+
+
+# -------------------------------------------------------------------------------- observers: fused kernel
+
+def _kernel_parameters(light: Light) -> np.ndarray:
+    """Everything the kernel needs of one light, as one float64 array (one compiled signature for every light)."""
+    outside = _outside(light)
+    lx, ly, lz = light.position
+    if light.lobe is None:
+        # An omnidirectional light: both axes FULL, so every visible sample is "inside" at full intensity.
+        r, u, f = np.array([1.0, 0, 0]), np.array([0, 1.0, 0]), np.array([0, 0, 1.0])
+        a = b = math.inf
+        use_full = True
+        invisible_behind = False
+    else:
+        r, u, f = light_frame(light.lobe.light_direction, light.lobe.vertical_axis)
+        a = light.lobe.horizontal_width / 2
+        b = light.lobe.vertical_width / 2
+        use_full = light.use_full_intensity
+        invisible_behind = light.invisible_behind
+    return np.array([
+        lx, ly, lz, *r, *u, *f,
+        _axis_mode(a), math.tan(a) if _axis_mode(a) in (_NARROW, _WIDE) else 0.0, a,
+        _axis_mode(b), math.tan(b) if _axis_mode(b) in (_NARROW, _WIDE) else 0.0, b,
+        float(use_full), light.minimum_colour_intensity, light.primary.full_intensity,
+        outside.intensity, float(outside.source), float(invisible_behind), _range_squared(light),
+        # The estimate's error on |h|/a and |v|/b together, plus room for the rounding of the comparison.
+        _ATAN_ESTIMATE_MARGIN * (1 / a + 1 / b) if a > 0 and b > 0 else 0.0,
+    ], dtype=np.float64)
+
+
+# The kernels are plain Python functions here, compiled by numba on first use (see _compiled): importing numba and
+# compiling at import time would cost every command a second. Each is registered by @_kernel and, once compiled,
+# its module global is rebound to the compiled dispatcher, so that compiled callers call compiled callees.
+_KERNEL_NAMES: list[str] = []
+_JIT_OPTIONS = dict(cache=True, nogil=True, fastmath=False)   # fastmath off: IEEE comparisons, NaN, -0.0, no FMA
+prange = range                                                # numba.prange once compiled
+_compiled_ready = False
+
+#: Error bound of :func:`_atan_estimate` on [0, inf) (measured maximum 0.001509 rad near t = 0.477; the tests
+#: check it on a dense grid), and the margin the kernel uses on top of it.
+ATAN_ESTIMATE_BOUND = 0.00151
+_ATAN_ESTIMATE_MARGIN = 0.002
+
+
+# Small helpers inlined at numba's level: a call that passes arrays costs more than the helper's work.
+_INLINED = {"_axis_inside", "_atan_estimate", "_max_ratio", "_falloff_sample"}
+
+
+def _kernel(fn):
+    _KERNEL_NAMES.append(fn.__name__)
+    return fn
+
+
+def _compiled():
+    """Compile (or load from numba's on-disk cache) every kernel, once."""
+    global _compiled_ready, prange
+    if not _compiled_ready:
+        import numba
+        prange = numba.prange
+        module = globals()
+        for name in _KERNEL_NAMES:
+            options = dict(_JIT_OPTIONS)
+            if name == "_evaluate_parallel":
+                options["parallel"] = True
+            elif name in _INLINED:
+                options["inline"] = "always"
+            module[name] = numba.njit(**options)(module[name])
+        _compiled_ready = True
+
+
+# Layout of the kernel's parameter array (see _kernel_parameters).
+(_P_LX, _P_LY, _P_LZ, _P_R0, _P_R1, _P_R2, _P_U0, _P_U1, _P_U2, _P_F0, _P_F1, _P_F2,
+ _P_MODE_H, _P_TAN_A, _P_A, _P_MODE_V, _P_TAN_B, _P_B, _P_USE_FULL, _P_MIN, _P_FULL,
+ _P_OUT_VALUE, _P_OUT_SOURCE, _P_INVISIBLE_BEHIND, _P_RANGE_SQ, _P_MARGIN, _P_COUNT) = range(27)
+
+
+@_kernel
+def _axis_inside(c, z, mode, tan_half):
+    # |atan2(c, z)| < half-width by a comparison of tangents (module docstring). Branch-free, so that the
+    # classifying loop vectorises.
+    narrow = (c < tan_half * z) | ((c == 0.0) & (z == 0.0))
+    wide = (z >= 0.0) | (c > tan_half * z)
+    return ((mode == _NARROW) & narrow) | ((mode == _WIDE) & wide) | (mode == _FULL)
+
+
+@_kernel
+def _atan_estimate(t):
+    # atan(t) for t >= 0 within ATAN_ESTIMATE_BOUND: a cubic on [0, 1] (Rajan, Wang, Inkol and Joyal, 2006) and
+    # atan(t) = pi/2 - atan(1/t) above. Used only to choose which of two exact angles to compute.
+    s = t if t <= 1.0 else 1.0 / t
+    e = s * 0.7853981633974483 - s * (s - 1.0) * (0.2447 + 0.0663 * s)
+    return e if t <= 1.0 else 1.5707963267948966 - e
+
+
+@_kernel
+def _max_ratio(cx, cy, z, a, b, margin, both_narrow):
+    """max(|h|/a, |v|/b) for an inside sample, with one arctangent where that decides."""
+    if both_narrow and z > 0.0:
+        # A true pyramid: z > 0, and c/z is below tan(half-width), so no overflow.
+        tx = cx / z
+        ty = cy / z
+        if a == b:
+            return math.atan(max(tx, ty)) / a
+        estimate_h = _atan_estimate(tx) / a
+        estimate_v = _atan_estimate(ty) / b
+        # Which axis wins is as good as random from sample to sample: select, do not branch.
+        horizontal = estimate_h >= estimate_v
+        t = tx if horizontal else ty
+        half = a if horizontal else b
+        if abs(estimate_h - estimate_v) > margin:
+            return math.atan(t) / half
+        return max(math.atan(tx) / a, math.atan(ty) / b)
+    return max(math.atan2(cx, z) / a, math.atan2(cy, z) / b)
+
+
+@_kernel
+def _classify_block(px, py, pz, p, out_i, out_s):
+    """Pass 1 over one block: every rule but the falloff; inside samples that need it are marked _PENDING.
+
+    Returns (number of pending samples, number of samples at the light's position).
+    """
+    lx, ly, lz = p[_P_LX], p[_P_LY], p[_P_LZ]
+    r0, r1, r2 = p[_P_R0], p[_P_R1], p[_P_R2]
+    u0, u1, u2 = p[_P_U0], p[_P_U1], p[_P_U2]
+    f0, f1, f2 = p[_P_F0], p[_P_F1], p[_P_F2]
+    mode_h, tan_a = np.int64(p[_P_MODE_H]), p[_P_TAN_A]
+    mode_v, tan_b = np.int64(p[_P_MODE_V]), p[_P_TAN_B]
+    use_full = p[_P_USE_FULL] != 0.0
+    inside_value = p[_P_FULL]
+    inside_code = np.uint8(SOURCE_PRIMARY) if use_full else np.uint8(_PENDING)
+    outside_value = p[_P_OUT_VALUE]
+    outside_code = np.uint8(p[_P_OUT_SOURCE])
+    none_code = np.uint8(SOURCE_NONE)
+    invisible_behind = p[_P_INVISIBLE_BEHIND] != 0.0
+    range_sq = p[_P_RANGE_SQ]
+    pending = 0
+    at_light = 0
+    for k in range(px.shape[0]):
+        dx = px[k] - lx
+        dy = py[k] - ly
+        dz = pz[k] - lz
+        apex = (dx == 0.0) & (dy == 0.0) & (dz == 0.0)
+        far = dx * dx + dy * dy + dz * dz > range_sq
+        x = dx * r0 + dy * r1 + dz * r2
+        y = dx * u0 + dy * u1 + dz * u2
+        z = dx * f0 + dy * f1 + dz * f2 + 0.0
+        hidden = apex | far | (invisible_behind & (z < 0.0))
+        inside = _axis_inside(abs(x), z, mode_h, tan_a) & _axis_inside(abs(y), z, mode_v, tan_b)
+        value = inside_value if inside else outside_value
+        code = inside_code if inside else outside_code
+        out_i[k] = 0.0 if hidden else value
+        code = none_code if hidden else code
+        out_s[k] = code
+        pending += code == _PENDING
+        at_light += apex
+    return pending, at_light
+
+
+@_kernel
+def _falloff_block(px, py, pz, p, out_i, out_s):
+    """Pass 2 over one block (still in cache): the linear falloff for the samples pass 1 marked _PENDING."""
+    # Scanning the codes a byte at a time costs more than the falloff itself when few samples are inside, so scan
+    # eight at a time: the codes are 0..3 and only _PENDING (3) has both low bits set.
+    words = out_s[: out_s.shape[0] // 8 * 8].view(np.uint64)
+    for w in range(words.shape[0]):
+        if words[w] & (words[w] >> np.uint64(1)) & np.uint64(0x0101010101010101):
+            for k in range(8 * w, 8 * w + 8):
+                if out_s[k] == _PENDING:
+                    _falloff_sample(px, py, pz, p, out_i, out_s, k)
+    for k in range(words.shape[0] * 8, out_s.shape[0]):
+        if out_s[k] == _PENDING:
+            _falloff_sample(px, py, pz, p, out_i, out_s, k)
+
+
+@_kernel
+def _falloff_sample(px, py, pz, p, out_i, out_s, k):
+    dx = px[k] - p[_P_LX]
+    dy = py[k] - p[_P_LY]
+    dz = pz[k] - p[_P_LZ]
+    x = dx * p[_P_R0] + dy * p[_P_R1] + dz * p[_P_R2]
+    y = dx * p[_P_U0] + dy * p[_P_U1] + dz * p[_P_U2]
+    z = dx * p[_P_F0] + dy * p[_P_F1] + dz * p[_P_F2] + 0.0
+    both_narrow = (p[_P_MODE_H] == _NARROW) & (p[_P_MODE_V] == _NARROW)
+    m = _max_ratio(abs(x), abs(y), z, p[_P_A], p[_P_B], p[_P_MARGIN], both_narrow)
+    minimum, full = p[_P_MIN], p[_P_FULL]
+    out_i[k] = minimum + (1.0 - m) * (full - minimum)
+    out_s[k] = SOURCE_PRIMARY
+
+
+@_kernel
+def _evaluate_serial(px, py, pz, p, out_i, out_s, chunk):
+    """Both passes, block by block; returns the index of the first sample at the light's position, or -1."""
+    n = px.shape[0]
+    for lo in range(0, n, chunk):
+        hi = min(lo + chunk, n)
+        # Slices, not index ranges: numba then knows every index is in bounds and non-negative, which is what
+        # lets the classifying loop vectorise (an index from lo..hi halves its speed).
+        pending, at_light = _classify_block(px[lo:hi], py[lo:hi], pz[lo:hi], p, out_i[lo:hi], out_s[lo:hi])
+        if at_light > 0:
+            for k in range(lo, hi):
+                if px[k] == p[_P_LX] and py[k] == p[_P_LY] and pz[k] == p[_P_LZ]:
+                    return k
+        if pending > 0:
+            _falloff_block(px[lo:hi], py[lo:hi], pz[lo:hi], p, out_i[lo:hi], out_s[lo:hi])
+    return -1
+
+
+@_kernel
+def _evaluate_parallel(px, py, pz, p, out_i, out_s, chunk, blocks):
+    """_evaluate_serial over ``blocks`` contiguous runs of whole chunks, spread over numba's threads."""
+    n = px.shape[0]
+    chunks = (n + chunk - 1) // chunk
+    per_block = (chunks + blocks - 1) // blocks * chunk
+    first_bad = np.full(blocks, -1, np.int64)
+    for i in prange(blocks):
+        lo = min(i * per_block, n)
+        hi = min(lo + per_block, n)
+        bad = _evaluate_serial(px[lo:hi], py[lo:hi], pz[lo:hi], p, out_i[lo:hi], out_s[lo:hi], chunk)
+        if bad >= 0:
+            first_bad[i] = lo + bad
+    for i in range(blocks):
+        if first_bad[i] >= 0:
+            return first_bad[i]
+    return -1
+
+
+def observer_intensity(light: Light, x, y=None, z=None, *, out_intensity: np.ndarray | None = None,
+                       out_source: np.ndarray | None = None, chunk: int = DEFAULT_CHUNK,
+                       threads: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Intensity (float64) and colour source (uint8 codes) that observers at positions see: the fast path.
+
+    Positions as three float64 arrays x, y, z or one N x 3 array. ``out_intensity`` / ``out_source`` may be given
+    to reuse buffers. ``threads``: None uses numba's thread count (``NUMBA_NUM_THREADS`` or
+    ``numba.set_num_threads``) for N >= :data:`PARALLEL_MIN_SAMPLES`; 1 never starts a thread. Raises
+    :class:`EvaluationError` (with ``sample_index``) for an observer at the light's position.
+    """
+    xs, ys, zs = _as_xyz(x, y, z)
+    n = xs.shape[0]
+    intensity = np.empty(n) if out_intensity is None else out_intensity
+    source = np.empty(n, np.uint8) if out_source is None else out_source
+    if intensity.shape != (n,) or intensity.dtype != np.float64 or source.shape != (n,) or source.dtype != np.uint8:
+        raise EvaluationError("out_intensity must be float64 and out_source uint8 arrays of the observers' length")
+    if chunk < 1:
+        raise EvaluationError(f"chunk must be positive, not {chunk}")
+    params = _kernel_parameters(light)
+    _compiled()
+    if threads != 1 and n >= PARALLEL_MIN_SAMPLES:
+        import numba
+        previous = numba.get_num_threads()
+        wanted = previous if threads is None else max(1, min(threads, numba.config.NUMBA_NUM_THREADS))
+        numba.set_num_threads(wanted)
+        try:
+            # A few blocks per thread, so that a thread whose block is mostly inside the lobe (slower) is not
+            # the one the others wait for.
+            bad = _evaluate_parallel(xs, ys, zs, params, intensity, source, chunk, 4 * wanted)
+        finally:
+            numba.set_num_threads(previous)
+    else:
+        bad = _evaluate_serial(xs, ys, zs, params, intensity, source, chunk)
+    if bad >= 0:
+        _raise_at_light(light, int(bad))
+    return intensity, source
