@@ -306,7 +306,8 @@ def observer_intensity_numpy(light: Light, x, y=None, z=None, *, chunk: int = NU
     for lo in range(0, n, chunk):
         hi = min(lo + chunk, n)
         dx, dy, dz = xs[lo:hi] - lx, ys[lo:hi] - ly, zs[lo:hi] - lz
-        far = dx * dx + dy * dy + dz * dz > range_sq
+        with np.errstate(over="ignore"):          # a squared distance of inf is simply far
+            far = dx * dx + dy * dy + dz * dz > range_sq
         if light.lobe is None:
             value = np.full(hi - lo, light.primary.full_intensity)
             code = np.full(hi - lo, SOURCE_PRIMARY, np.uint8)
