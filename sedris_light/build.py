@@ -468,8 +468,10 @@ def _colour_table_group(b: _Builder, raw, pointer, fields, children, association
 def _point(b: _Builder, raw, pointer, fields, children, associations):
     lrp = next((node for cls, node, _ in children if cls == "Light_Rendering_Properties"), None)
     has_lrp = any(cls == "Light_Rendering_Properties" for cls, _, _ in children)
-    colours = [(node, child_pointer) for cls, node, child_pointer in children
-               if cls in ("Colour_Index", "Inline_Colour") and node is not None]
+    colour_children = [(node, p) for cls, node, p in children if cls in ("Colour_Index", "Inline_Colour")]
+    if any(node is None for node, _ in colour_children):
+        return False  # a colour with its own error: rules across the colours would only echo it
+    colours = colour_children
     if not has_lrp:
         for node, child_pointer in colours:
             if any(m in LIGHT_MAPPINGS for m in node.fields.colour_mapping):

@@ -205,9 +205,9 @@ def _locate(root: etree._Element, pointer: str) -> tuple[int | None, int | None]
 def write(tree: dict) -> bytes:
     """The JSON-form tree as XML (SPEC 2); reals in their shortest round-trip form."""
     root = etree.Element("Transmittal")
-    for key in ("format", "name", "srf"):
-        if key in tree:
-            root.set(key, str(tree[key]))
+    for key, value in tree.items():
+        if key != "objects":
+            root.set(key, str(value))
     for obj in tree.get("objects", []):
         _object_to_element(root, obj)
     body = etree.tostring(root, pretty_print=True, encoding="UTF-8", xml_declaration=True)
