@@ -1,0 +1,24 @@
+"""Generated documentation agrees with its source."""
+from pathlib import Path
+
+from sedris_light.issues import CODES, render_markdown
+
+ROOT = Path(__file__).parents[1]
+
+
+def test_issues_md_is_generated_from_the_registry():
+    assert (ROOT / "docs" / "ISSUES.md").read_text() == render_markdown(), \
+        "regenerate: python -m sedris_light.schema_files"
+
+
+def test_every_code_is_listed_once():
+    text = (ROOT / "docs" / "ISSUES.md").read_text()
+    for code in CODES:
+        assert text.count(f"| `{code}` |") == 1
+
+
+def test_library_never_imports_click_or_prints():
+    for path in (ROOT / "sedris_light").rglob("*.py"):
+        source = path.read_text()
+        assert "import click" not in source, path
+        assert "print(" not in source, path
