@@ -1,0 +1,127 @@
+"""The library side of ``sedris-light plot``: a picture of one light's lobe, for a content author to check at a glance.
+
+Two panels over the plane angles (h, v), in degrees: what an observer sees (the colour times its intensity) and the
+intensity alone with a colour bar; both with the lobe's edge (|h| = a, |v| = b) drawn. The window is square in
+angle and covers the lobe and about as much again around it (all of [-180, 180] degrees for lobes wider than that
+allows). Angle pairs that are no direction (SPEC 4: one angle in front of the light's plane, the other behind it)
+are grey.
+
+matplotlib is an optional extra (``sedris-light[plot]``), imported only here and only when a plot is drawn; the
+figure is rendered through its Agg canvas without pyplot, so no global backend or figure state is touched.
+"""
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+
+import numpy as np
+
+from . import numerics
+from .atomic import write_with
+from .errors import SedrisLightError
+from .lights import Light
+
+#: Samples along each axis of the picture.
+GRID = 401
+_FORMATS = {".png": "png", ".svg": "svg", ".pdf": "pdf"}
+_NO_DIRECTION_GREY = (0.55, 0.55, 0.55)
+
+
+class PlotError(SedrisLightError):
+    """A plot that cannot be drawn: matplotlib missing, or an output format it does not write."""
+
+
+def plot_extent(light: Light) -> float:
+    """Half the side of the square window, in radians: the lobe and its surroundings, at most pi."""
+    if light.lobe is None:
+        return math.pi
+    half = max(light.lobe.horizontal_width, light.lobe.vertical_width) / 2
+    return min(math.pi, 1.6 * half + math.radians(5))
+
+
+def lobe_image(light: Light, grid: int = GRID) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, float]:
+    """(angles, intensity, source, valid, extent) on a grid x grid window; rows are v, columns are h.
+
+    ``intensity`` is NaN and ``source`` 0 where the pair is no direction (``valid`` False).
+    """
+    extent = plot_extent(light)
+    angles = np.linspace(-extent, extent, grid)
+    h, v = np.meshgrid(angles, angles)
+    half_pi = math.pi / 2
+    ah, av = np.abs(h), np.abs(v)
+    valid = ((ah < half_pi) & (av < half_pi)) | ((ah > half_pi) & (av > half_pi)) | (ah == half_pi) | (av == half_pi)
+    intensity = np.full(h.shape, np.nan)
+    source = np.zeros(h.shape, np.uint8)
+    values, codes = numerics.angle_intensity(light, h[valid], v[valid])
+    intensity[valid] = values
+    source[valid] = codes
+    return angles, intensity, source, valid, extent
+
+
+def plot_lobe(light: Light, path: str | os.PathLike) -> None:
+    """Draw the light's intensity and colours over (h, v) with the lobe's edge, and write it to ``path``.
+
+    The format follows the suffix: .png, .svg or .pdf. The file is written atomically.
+    """
+    fmt = _FORMATS.get(Path(path).suffix.lower())
+    if fmt is None:
+        raise PlotError(f"cannot plot to {path}: give a .png, .svg or .pdf file", path=str(path))
+    try:
+        from matplotlib import colormaps
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        from matplotlib.figure import Figure
+        from matplotlib.lines import Line2D
+        from matplotlib.patches import Patch
+    except ImportError:
+        raise PlotError("plotting needs matplotlib: install sedris-light[plot]") from None
+
+    angles, intensity, source, valid, extent = lobe_image(light)
+    palette = np.array([(0.0, 0.0, 0.0), light.primary.rgb,
+                        light.secondary.rgb if light.secondary is not None else (0.0, 0.0, 0.0)])
+    seen = palette[source] * np.nan_to_num(intensity)[..., None]
+    seen[~valid] = _NO_DIRECTION_GREY
+    deg = math.degrees(extent)
+    box = (-deg, deg, -deg, deg)
+
+    figure = Figure(figsize=(11, 5), layout="constrained")
+    FigureCanvasAgg(figure)
+    seen_axes, intensity_axes = figure.subplots(1, 2)
+    seen_axes.imshow(np.clip(seen, 0, 1), origin="lower", extent=box, interpolation="nearest")
+    seen_axes.set_title("what an observer sees (colour x intensity)")
+    shown = np.ma.masked_invalid(intensity)
+    image = intensity_axes.imshow(shown, origin="lower", extent=box, cmap=colormaps["viridis"].with_extremes(bad=_NO_DIRECTION_GREY), vmin=0.0,
+                                  vmax=max(1.0, float(np.nanmax(intensity)) if valid.any() else 1.0),
+                                  interpolation="nearest")
+    figure.colorbar(image, ax=intensity_axes, label="intensity")
+    intensity_axes.set_title("intensity")
+
+    handles = [Patch(color=light.primary.rgb, label="primary"), Patch(color="black", label="none"),
+               Patch(color=_NO_DIRECTION_GREY, label="no direction")]
+    if light.secondary is not None:
+        handles.insert(1, Patch(color=light.secondary.rgb, label="secondary"))
+    if light.lobe is not None:
+        a = math.degrees(light.lobe.horizontal_width / 2)
+        b = math.degrees(light.lobe.vertical_width / 2)
+        for axes in (seen_axes, intensity_axes):
+            axes.plot([-a, a, a, -a, -a], [-b, -b, b, b, -b], color="tab:orange", linewidth=1.2)
+        handles.append(Line2D([], [], color="tab:orange", label="lobe edge (|h| = a, |v| = b)"))
+    for axes in (seen_axes, intensity_axes):
+        axes.set_xlim(-deg, deg)
+        axes.set_ylim(-deg, deg)
+        axes.set_xlabel("h (degrees)")
+        axes.set_ylabel("v (degrees)")
+    seen_axes.legend(handles=handles, loc="lower left", fontsize="small", framealpha=0.8)
+    figure.suptitle(_caption(light))
+    write_with(path, lambda tmp: figure.savefig(tmp, format=fmt, dpi=110))
+
+
+def _caption(light: Light) -> str:
+    name = light.source_id
+    if light.lobe is None:
+        return f"{name}: omnidirectional, primary at {light.primary.full_intensity:g} everywhere"
+    lobe = light.lobe
+    falloff = "full intensity in the lobe" if light.use_full_intensity else "linear falloff"
+    behind = ", invisible behind" if light.invisible_behind else ""
+    return (f"{name}: {math.degrees(lobe.horizontal_width):.4g}° x {math.degrees(lobe.vertical_width):.4g}° lobe, "
+            f"{falloff}, full {light.primary.full_intensity:g}, min {light.minimum_colour_intensity:g}{behind}")
