@@ -11,16 +11,17 @@ Why a generator and not a hand-written file:
   name is declared, from ``drm-classes.txt``.
 * XSD 1.0 cannot give one attribute both a lexical grammar and a numeric range: every numeric built-in type
   (``xs:double``, ``xs:decimal``) collapses white space before its facets apply, so ``" 1.0"`` would pass, and
-  ``xs:double`` admits ``NaN``, ``INF`` and ``1E5``-style forms; a type derived from ``xs:string`` keeps the text
-  as written but takes no ``minInclusive``. So every real is an ``xs:string`` with a pattern, and a range is part
-  of that pattern. Writing such patterns by hand is error-prone; :func:`at_most_pattern` derives them from the
-  bound. They are exact (they accept precisely the texts whose binary64 value, as ``float()`` reads them, is in
-  range) for plain decimals and for exponent forms with a one-digit integer part (``6.2831853071795862e0``,
-  ``3.6e+02``, ``1e-05``: what printf, repr and JavaScript write). Other exponent spellings of a non-negative
-  number (``10e-1``, ``0.0001e4``) are accepted and their range is left to the validator, so the schema never
-  rejects a value that the validator accepts, with one exception: a negative number so small that it reads as
-  -0.0 (``-1e-400``) is rejected here. A value that overflows to infinity (``1e999``) matches the grammar; the
-  validator rejects it.
+  ``xs:double`` also admits ``NaN``, ``INF``, ``+1``, ``.5`` and ``1.``; a type derived from ``xs:string`` keeps
+  the text as written but takes no ``minInclusive``. So every real is an ``xs:string`` with a pattern, and a
+  range is part of that pattern. Writing such patterns by hand is error-prone; :func:`at_most_pattern` derives
+  them from the bound. They are exact (they accept precisely the texts whose binary64 value, as ``float()``
+  reads them, is in range) for plain decimals and for exponent forms with a one-digit integer part
+  (``6.2831853071795862e0``, ``3.6e+02``, ``1e-05``: what printf, repr and JavaScript write), a zero integer
+  part included up to three powers of ten past the bound (``0.2e1``). Other exponent spellings of a
+  non-negative number (``10e-1``, ``0.00002e5``) are accepted and their range is left to the validator, so the
+  schema never rejects a value that the validator accepts, with one exception: a negative number so small that
+  it reads as -0.0 (``-1e-400``) is rejected here. A value that overflows to infinity (``1e999``) matches the
+  grammar; the validator rejects it.
 """
 from __future__ import annotations
 
@@ -137,12 +138,14 @@ def at_most_pattern(bound: float) -> str:
     options = [NEGATIVE_ZERO, _plain_at_most(t, inclusive)]
     # d.F e-k with k >= 1 is below 10 * 10**-1 = 1 <= bound.
     options.append(r"[0-9](\.[0-9]+)?[eE]-0*[1-9][0-9]*")
-    for k in range(kmax + 1):
+    # d.F e+k for k <= kmax; beyond kmax only 0.F can be in range, exact for three more exponents (0.2e1 = 2).
+    last = kmax + 3
+    for k in range(last + 1):
         exponent = r"[eE][+-]?0+" if k == 0 else rf"[eE]\+?0*{k}"
         options.append(rf"({_plain_at_most(t / Decimal(10) ** k, inclusive, one_digit=True)}){exponent}")
-    # Left to the validator: 0.F e+k with k > kmax, and multi-digit integer parts with an exponent.
-    assert kmax < 8
-    options.append(rf"0(\.[0-9]+)?[eE]\+?0*([1-9][0-9]+|[{kmax + 1}-9])")
+    # Left to the validator: 0.F e+k with k > last, and multi-digit integer parts with an exponent.
+    assert last < 9
+    options.append(rf"0(\.[0-9]+)?[eE]\+?0*([1-9][0-9]+|[{last + 1}-9])")
     options.append(rf"[1-9][0-9]+(\.[0-9]+)?{EXPONENT}")
     return "|".join(f"({o})" for o in options)
 
@@ -233,10 +236,12 @@ child elements are its components. No namespace. Values follow SPEC 2 exactly: r
 grammar, booleans SE_TRUE/SE_FALSE/true/false, integers as decimal digits, vectors and sets separated by single
 spaces; ranges are in the patterns (see make_xsd.py for the few spellings whose range is left to the validator).
 
-Components may come in any order. Where a class holds exactly one or at most one of a component (Point: one
-location, at most one Light_Rendering_Properties; Pyramid_Directional_Light: one Lobe_Data; Lobe_Data: two
-Reference_Vector; Inline_Colour: one Primitive_Colour; Primitive_Colour: at most one of each colour, at least one)
-the content models enforce it whatever the order.
+Components may come in any order. The counts SPEC 3 gives are enforced whatever the order (Point: one
+location, at most one Light_Rendering_Properties; Light_Rendering_Properties: at most one
+Pyramid_Directional_Light; Pyramid_Directional_Light: one Lobe_Data, at most one location; Lobe_Data: two
+Reference_Vector; Reference_Vector: at most one location; Inline_Colour: one Primitive_Colour; Primitive_Colour:
+at most one of each colour, at least one; Colour_Table_Group: at least one Colour_Table; Colour_Table: at least
+one Primitive_Colour). A Colour_Index has exactly one id in associations; no other modelled class has any.
 
 Left to the validator (sedris-light validate), because XSD 1.0 cannot express them: the unit length of
 Reference_Vector.unit_vector and the angle between the two vectors; that a Lobe_Data holds one vector of each
@@ -331,14 +336,23 @@ def _remaining(parent, required, optional, group, at_least_one, taken) -> None:
         _remaining(branch, rest_required, rest_optional, group, at_least_one, taken + 1)
 
 
-def one_or_more(parent: ET.Element, name: str, group: str) -> None:
-    """At least one ``name`` among any number of ``group`` members, in any order."""
+def one_or_more(parent: ET.Element, name: str, group: str, group_with_name: str) -> None:
+    """At least one ``name`` among any number of ``group`` members, in any order (``group_with_name`` is
+    ``group`` and ``name`` in one flat choice)."""
     sequence = xs("sequence", parent)
     others(sequence, group)
     element(sequence, name)
-    choice = xs("choice", sequence, minOccurs="0", maxOccurs="unbounded")
-    element(choice, name)
-    xs("group", choice, ref=group)
+    others(sequence, group_with_name)
+
+
+def flat_group(schema: ET.Element, name: str, doc: str, members: list[tuple[str, str]]) -> None:
+    """A named choice of elements, listed flat: libxml2 takes seconds to compile a repeated choice that nests
+    another group of a few hundred names, and milliseconds for the same names in one flat choice."""
+    choice = xs("choice", xs("group", schema, name=name))
+    if doc:
+        documentation(choice, doc)
+    for member, type_ in members:
+        element(choice, member, type=type_)
 
 
 def object_attributes(complex_type: ET.Element, cls: str) -> None:
@@ -398,39 +412,28 @@ def build(names: list[str]) -> ET.ElementTree:
     xs("attribute", root_type, name="srf", type="Srf", default="LOCAL_SPACE_RECTANGULAR_3D")
 
     # --- groups of elements
-    schema.append(ET.Comment(" What the top level and DRM containers hold (build.py: container_item). "))
+    schema.append(ET.Comment(" What the top level holds; DRM containers hold the same and, as the validator "
+                             "reads them, any modelled class. "))
     top = xs("choice", xs("group", schema, name="TopLevel"))
     element(top, "Point")
     element(top, "Colour_Table_Group")
     for name in unmodelled:
         element(top, name, type="DRM_Container")
-    inside = xs("choice", xs("group", schema, name="InsideContainer"))
-    documentation(inside, "A container holds what the top level holds; the validator also checks (and then "
-                  "leaves aside) any other modelled class it finds there.")
-    for name in MODELLED:
-        element(inside, name)
-    for name in unmodelled:
-        element(inside, name, type="DRM_Container")
-
-    skipped = xs("choice", xs("group", schema, name="NotModelled"))
-    documentation(skipped, "DRM classes that SPEC 3 does not model, inside a modelled object: passed over.")
-    for name in unmodelled:
-        element(skipped, name, type="DRM_Skipped")
-    skipped_lrp = xs("choice", xs("group", schema, name="NotModelledInLightRenderingProperties"))
-    documentation(skipped_lrp, "As NotModelled, without Cone_Directional_Light and Blend_Directional_Light: "
-                  "skipping those would export a wrong light, so SPEC 3 makes them errors here.")
-    for name in unmodelled:
-        if name not in NOT_SUPPORTED_IN_LRP:
-            element(skipped_lrp, name, type="DRM_Skipped")
-    any_drm = xs("choice", xs("group", schema, name="AnyDRMClass"))
-    documentation(any_drm, "Inside a passed-over subtree: any DRM class name, fields not checked.")
-    for name in names:
-        element(any_drm, name, type="DRM_Skipped")
-    point_free = xs("choice", xs("group", schema, name="PointFree"))
-    documentation(point_free, "A Point's components whose count is free: its colours, and passed-over classes.")
-    element(point_free, "Colour_Index")
-    element(point_free, "Inline_Colour")
-    xs("group", point_free, ref="NotModelled")
+    flat_group(schema, "InsideContainer", "A container holds what the top level holds; the validator also checks "
+               "(and then leaves aside) any other modelled class it finds there.",
+               [(n, TYPE_OF[n]) for n in MODELLED] + [(n, "DRM_Container") for n in unmodelled])
+    skipped = [(n, "DRM_Skipped") for n in unmodelled]
+    flat_group(schema, "NotModelled", "DRM classes that SPEC 3 does not model, inside a modelled object: passed "
+               "over.", skipped)
+    flat_group(schema, "NotModelledInLightRenderingProperties", "As NotModelled, without Cone_Directional_Light "
+               "and Blend_Directional_Light: skipping those would export a wrong light, so SPEC 3 makes them "
+               "errors here.", [m for m in skipped if m[0] not in NOT_SUPPORTED_IN_LRP])
+    flat_group(schema, "AnyDRMClass", "Inside a passed-over subtree: any DRM class name, fields not checked.",
+               [(n, "DRM_Skipped") for n in names])
+    flat_group(schema, "PointFree", "A Point's components whose count is free: its colours, and passed-over "
+               "classes.", [("Colour_Index", "Colour_Index"), ("Inline_Colour", "Inline_Colour")] + skipped)
+    flat_group(schema, "ColourTableOrNotModelled", "", [("Colour_Table", "Colour_Table")] + skipped)
+    flat_group(schema, "PrimitiveColourOrNotModelled", "", [("Primitive_Colour", "Primitive_Colour")] + skipped)
 
     # --- unmodelled classes
     container = xs("complexType", schema, name="DRM_Container")
@@ -500,11 +503,11 @@ def build(names: list[str]) -> ET.ElementTree:
     object_attributes(t, "Colour_Data")
 
     t = modelled("Colour_Table_Group", "One or more Colour_Table, in order.")
-    one_or_more(t, "Colour_Table", "NotModelled")
+    one_or_more(t, "Colour_Table", "NotModelled", "ColourTableOrNotModelled")
     object_attributes(t, "Colour_Table_Group")
 
     t = modelled("Colour_Table", "One or more Primitive_Colour, in order (exactly table_size: the validator's).")
-    one_or_more(t, "Primitive_Colour", "NotModelled")
+    one_or_more(t, "Primitive_Colour", "NotModelled", "PrimitiveColourOrNotModelled")
     object_attributes(t, "Colour_Table")
 
     ET.indent(schema, space="  ")
