@@ -4,9 +4,10 @@
 * ``geocentric-harbour.json`` / ``.xml`` — 10 harbour lights at Earth-centred (ECEF) coordinates;
 * ``aggregate-example.json`` / ``.xml`` — lights inside DRM aggregate containers (valid, with warnings).
 
-Usage: ``python samples/generator/make_runway.py [--out DIR]`` (default: ``samples/``). Standard library only;
+Usage: ``python samples/.generator/make_runway.py [--out DIR]`` (default: ``samples/``). Standard library only;
 the output is deterministic (``tests/test_xsd.py`` regenerates it and compares bytes). The script lives in a
-subfolder so that ``sedris-light validate samples/*`` sees only transmittals.
+hidden subfolder so that ``sedris-light validate samples/*`` is handed only transmittals: the shell's ``*``
+skips dot names, and the validator refuses both a file that is not a transmittal and a folder without any.
 
 Runway layout (X east along the runway, Y north, Z up; runway 09/27, 3,000 m x 45 m, from x = 0 to x = 3,000):
 
