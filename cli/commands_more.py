@@ -98,7 +98,7 @@ def _sample_source(spec: str, groups):
             result = evaluate_light(light, positions=values)
         else:
             result = evaluate_light(light, angles=values)
-        return LightSamples(result.h, result.v, result.intensity, list(result.colour_names()))
+        return LightSamples(result.h, result.v, result.intensity, [result.colour(k) for k in range(len(result))])
     return samples_of
 
 
@@ -183,7 +183,7 @@ def evaluate(input, light_ids, at, observers, samples, output_format, max_bytes)
 def _select(lights, ids, path):
     if not ids:
         if not lights:
-            raise SedrisLightError(f"{path} has no lights", path=path)
+            raise SedrisLightError(f"{path}: no lights (no Point has Light_Rendering_Properties)", path=path)
         return lights
     by_id = {}
     for light in lights:
@@ -191,8 +191,8 @@ def _select(lights, ids, path):
     missing = [i for i in ids if i not in by_id]
     if missing:
         known = ", ".join(sorted(by_id)[:10])
-        raise SedrisLightError(f"no light with id {', '.join(map(repr, missing))} in {path} (lights: {known})",
-                               path=path)
+        raise SedrisLightError(f"{path}: no light with id {', '.join(map(repr, missing))} (lights: {known}"
+                               f"{', …' if len(by_id) > 10 else ''})", path=path)
     return [by_id[i] for i in ids]
 
 

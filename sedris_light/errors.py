@@ -21,6 +21,8 @@ class SedrisLightError(Exception):
 
     def located(self) -> str:
         """``file:line:column pointer — message``, leaving out what is unknown."""
+        if self.path and self.message.startswith(self.path):
+            return self.message  # the message is already located
         where = self.path or ""
         if self.line is not None:
             where += f":{self.line}"
