@@ -40,7 +40,9 @@ above about 2e-4 rad. Narrower lobes are narrower than the rounding of the obser
 from __future__ import annotations
 
 import decimal
+import functools
 import math
+import types
 from dataclasses import dataclass
 from typing import Sequence
 
@@ -71,6 +73,14 @@ _EMPTY, _NARROW, _WIDE, _FULL = 0, 1, 2, 3
 # The kernel marks inside samples whose intensity still needs the falloff with this code, then replaces it.
 _PENDING = 3
 
+# Functions that numba compiles on first use (see _compiled, under "observers: fused kernel").
+_KERNEL_NAMES: list[str] = []
+
+
+def _kernel(fn):
+    _KERNEL_NAMES.append(fn.__name__)
+    return fn
+
 
 # ------------------------------------------------------------------------------------------------------- the frame
 
@@ -80,14 +90,21 @@ def light_frame(direction: Sequence[float], vertical_axis: Sequence[float]) -> t
     f = direction/|direction|, r = normalise(f x vertical_axis), u = r x f. Computed in 60-digit decimal arithmetic
     from the binary64 inputs and rounded once at the end: in binary64, f x V loses digits to cancellation as V nears
     f (relative error eps/sin(angle)), and r, u would be neither unit nor orthogonal to the last ulps. Costs about
-    50 microseconds per light.
+    50 microseconds per light (cached).
 
     Raises :class:`EvaluationError` when no frame exists (a zero direction, or the two vectors exactly parallel).
     """
+    high, _ = _frame_parts(tuple(map(float, direction)), tuple(map(float, vertical_axis)))
+    return np.array(high[0:3]), np.array(high[3:6]), np.array(high[6:9])
+
+
+@functools.lru_cache(maxsize=1024)
+def _frame_parts(direction: tuple, vertical_axis: tuple) -> tuple[tuple, tuple]:
+    """(high, low): r, u, f as nine correctly rounded doubles, and the nine rounding errors (frame = high + low)."""
     with decimal.localcontext() as ctx:
         ctx.prec = 60
-        d = [decimal.Decimal(float(c)) for c in direction]
-        vert = [decimal.Decimal(float(c)) for c in vertical_axis]
+        d = [decimal.Decimal(c) for c in direction]
+        vert = [decimal.Decimal(c) for c in vertical_axis]
         if not all(c.is_finite() for c in d + vert):
             raise EvaluationError("the light direction and vertical axis must be finite")
         d_norm = sum(c * c for c in d).sqrt()
@@ -100,10 +117,10 @@ def light_frame(direction: Sequence[float], vertical_axis: Sequence[float]) -> t
             raise EvaluationError("the light direction and vertical axis are parallel: the light has no frame")
         up = _cross(right, d)              # (d x V) x d, of length |d x V| * |d| since the two are orthogonal
         up_norm = right_norm * d_norm
-        f = np.array([float(c / d_norm) for c in d])
-        r = np.array([float(c / right_norm) for c in right])
-        u = np.array([float(c / up_norm) for c in up])
-    return r, u, f
+        exact = [c / right_norm for c in right] + [c / up_norm for c in up] + [c / d_norm for c in d]
+        high = tuple(float(c) for c in exact)
+        low = tuple(float(c - decimal.Decimal(h)) for c, h in zip(exact, high))
+    return high, low
 
 
 def _cross(a, b):
@@ -185,19 +202,88 @@ def frame_components(light: Light, x, y=None, z=None) -> tuple[np.ndarray, np.nd
     if light.lobe is None:
         raise EvaluationError(f"light {light.source_id} is omnidirectional: it has no frame")
     xs, ys, zs = _as_xyz(x, y, z)
-    return _components(light.position, light_frame(light.lobe.light_direction, light.lobe.vertical_axis), xs, ys, zs)
+    return _components(light, xs, ys, zs)
 
 
-def _components(position, frame, xs, ys, zs):
-    r, u, f = frame
-    lx, ly, lz = position
+def _frame_of(light: Light) -> tuple[tuple, tuple]:
+    return _frame_parts(tuple(map(float, light.lobe.light_direction)), tuple(map(float, light.lobe.vertical_axis)))
+
+
+def _components(light: Light, xs, ys, zs):
+    high, low = _frame_of(light)
+    lx, ly, lz = light.position
     dx, dy, dz = xs - lx, ys - ly, zs - lz
     # The sums in this order are the kernel's, so both round alike; "+ 0.0" turns -0.0 into +0.0 (SPEC 4), which
     # keeps atan2(0, -0.0) = pi away from a sample in the plane.
-    fx = dx * r[0] + dy * r[1] + dz * r[2] + 0.0
-    fy = dx * u[0] + dy * u[1] + dz * u[2] + 0.0
-    fz = dx * f[0] + dy * f[1] + dz * f[2] + 0.0
+    fx = dx * high[0] + dy * high[1] + dz * high[2] + 0.0
+    fy = dx * high[3] + dy * high[4] + dz * high[5] + 0.0
+    fz = dx * high[6] + dy * high[7] + dz * high[8] + 0.0
+    near = _near_pole(fx, fy, fz)
+    if near.any():
+        fx[near], fy[near], fz[near] = _accurate_components(xs[near], ys[near], zs[near], lx, ly, lz, high, low)
     return fx, fy, fz
+
+
+# ------------------------------------------------------------------------ accurate components near the poles
+
+#: A sample is near a pole of the plane angles when it is within about this angle (radians) of the u axis (where
+#: x = z = 0 and h = atan2(x, z) is undefined) or of the r axis (v undefined). Rounding leaves x, y, z a few ulps
+#: of |w| off, which moves an angle by a few ulps, except near a pole, where that error is large against x and z:
+#: there h would lose digits (about eps/distance-to-pole rad). Such samples get their components again in
+#: double-double arithmetic, from the frame's rounding errors too, to about one ulp of each component.
+#: (Coordinates must stay below about 1e290 for Dekker's splitting; SPEC 2's are metres.)
+POLE_ZONE = 0.1
+
+
+@_kernel
+def _near_pole(x, y, z):
+    ax, ay, az = abs(x), abs(y), abs(z)
+    return (ax + az < POLE_ZONE * ay) | (ay + az < POLE_ZONE * ax)
+
+
+@_kernel
+def _two_sum(a, b):
+    # Knuth: s + e == a + b exactly.
+    s = a + b
+    t = s - a
+    return s, (a - (s - t)) + (b - t)
+
+
+@_kernel
+def _two_product(a, b):
+    # Dekker: p + e == a * b exactly, by splitting each factor into two 26-bit halves (no FMA needed).
+    p = a * b
+    c = 134217729.0 * a
+    a_high = c - (c - a)
+    a_low = a - a_high
+    c = 134217729.0 * b
+    b_high = c - (c - b)
+    b_low = b - b_high
+    return p, ((a_high * b_high - p) + a_high * b_low + a_low * b_high) + a_low * b_low
+
+
+@_kernel
+def _accurate_dot(wx, ex, wy, ey, wz, ez, hx, lx, hy, ly, hz, lz):
+    """(w + e) . (h + l) to about an ulp of the result: the products of the high parts exactly, the rest as tails."""
+    p0, e0 = _two_product(wx, hx)
+    p1, e1 = _two_product(wy, hy)
+    p2, e2 = _two_product(wz, hz)
+    s, t0 = _two_sum(p0, p1)
+    s, t1 = _two_sum(s, p2)
+    tail = (t0 + t1) + (e0 + e1 + e2) + (wx * lx + wy * ly + wz * lz) + (ex * hx + ey * hy + ez * hz)
+    return s + tail
+
+
+@_kernel
+def _accurate_components(px, py, pz, lx, ly, lz, high, low):
+    """x, y, z of P - L on the exact frame (high + low), each to about an ulp of itself; -0.0 made +0.0."""
+    wx, ex = _two_sum(px, -lx)
+    wy, ey = _two_sum(py, -ly)
+    wz, ez = _two_sum(pz, -lz)
+    x = _accurate_dot(wx, ex, wy, ey, wz, ez, high[0], low[0], high[1], low[1], high[2], low[2])
+    y = _accurate_dot(wx, ex, wy, ey, wz, ez, high[3], low[3], high[4], low[4], high[5], low[5])
+    z = _accurate_dot(wx, ex, wy, ey, wz, ez, high[6], low[6], high[7], low[7], high[8], low[8])
+    return x + 0.0, y + 0.0, z + 0.0
 
 
 def plane_angles(light: Light, x, y=None, z=None) -> tuple[np.ndarray, np.ndarray]:
@@ -302,7 +388,6 @@ def observer_intensity_numpy(light: Light, x, y=None, z=None, *, chunk: int = NU
         _raise_at_light(light, bad)
     lx, ly, lz = light.position
     range_sq = _range_squared(light)
-    frame = None if light.lobe is None else light_frame(light.lobe.light_direction, light.lobe.vertical_axis)
     for lo in range(0, n, chunk):
         hi = min(lo + chunk, n)
         dx, dy, dz = xs[lo:hi] - lx, ys[lo:hi] - ly, zs[lo:hi] - lz
@@ -313,7 +398,7 @@ def observer_intensity_numpy(light: Light, x, y=None, z=None, *, chunk: int = NU
             code = np.full(hi - lo, SOURCE_PRIMARY, np.uint8)
             hidden = far
         else:
-            fx, fy, fz = _components(light.position, frame, xs[lo:hi], ys[lo:hi], zs[lo:hi])
+            fx, fy, fz = _components(light, xs[lo:hi], ys[lo:hi], zs[lo:hi])
             value, code = _rules_from_angles(light, np.abs(np.arctan2(fx, fz)), np.abs(np.arctan2(fy, fz)))
             hidden = far | (light.invisible_behind & (fz < 0))
         value[hidden] = 0.0
@@ -331,12 +416,14 @@ def _kernel_parameters(light: Light) -> np.ndarray:
     lx, ly, lz = light.position
     if light.lobe is None:
         # An omnidirectional light: both axes FULL, so every visible sample is "inside" at full intensity.
-        r, u, f = np.array([1.0, 0, 0]), np.array([0, 1.0, 0]), np.array([0, 0, 1.0])
+        r, u, f = (1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)
+        low = (0.0,) * 9
         a = b = math.inf
         use_full = True
         invisible_behind = False
     else:
-        r, u, f = light_frame(light.lobe.light_direction, light.lobe.vertical_axis)
+        high, low = _frame_of(light)
+        r, u, f = high[0:3], high[3:6], high[6:9]
         a = light.lobe.horizontal_width / 2
         b = light.lobe.vertical_width / 2
         use_full = light.use_full_intensity
@@ -349,16 +436,21 @@ def _kernel_parameters(light: Light) -> np.ndarray:
         outside.intensity, float(outside.source), float(invisible_behind), _range_squared(light),
         # The estimate's error on |h|/a and |v|/b together, plus room for the rounding of the comparison.
         _ATAN_ESTIMATE_MARGIN * (1 / a + 1 / b) if a > 0 and b > 0 else 0.0,
+        *low,
     ], dtype=np.float64)
 
 
 # The kernels are plain Python functions here, compiled by numba on first use (see _compiled): importing numba and
-# compiling at import time would cost every command a second. Each is registered by @_kernel and, once compiled,
-# its module global is rebound to the compiled dispatcher, so that compiled callers call compiled callees.
-_KERNEL_NAMES: list[str] = []
+# compiling at import time would cost every command a second. Each is registered by @_kernel; _compiled() compiles
+# a copy of each whose globals are a separate namespace holding the compiled kernels, so that compiled callers call
+# compiled callees while the module's own names stay plain Python (the numpy code calls some of them on arrays).
 _JIT_OPTIONS = dict(cache=True, nogil=True, fastmath=False)   # fastmath off: IEEE comparisons, NaN, -0.0, no FMA
-prange = range                                                # numba.prange once compiled
-_compiled_ready = False
+_PARALLEL = {"_evaluate_parallel"}
+# Small helpers inlined at numba's level: a call that passes arrays costs more than the helper's work.
+_INLINED = {"_axis_inside", "_atan_estimate", "_max_ratio", "_falloff_sample", "_near_pole", "_two_sum",
+            "_two_product", "_accurate_dot", "_accurate_components"}
+_jit: dict | None = None
+prange = range                                                # numba.prange in the compiled namespace
 
 #: Error bound of :func:`_atan_estimate` on [0, inf) (measured maximum 0.001509 rad near t = 0.477; the tests
 #: check it on a dense grid), and the margin the kernel uses on top of it.
@@ -366,36 +458,32 @@ ATAN_ESTIMATE_BOUND = 0.00151
 _ATAN_ESTIMATE_MARGIN = 0.002
 
 
-# Small helpers inlined at numba's level: a call that passes arrays costs more than the helper's work.
-_INLINED = {"_axis_inside", "_atan_estimate", "_max_ratio", "_falloff_sample"}
-
-
-def _kernel(fn):
-    _KERNEL_NAMES.append(fn.__name__)
-    return fn
-
-
-def _compiled():
-    """Compile (or load from numba's on-disk cache) every kernel, once."""
-    global _compiled_ready, prange
-    if not _compiled_ready:
+def _compiled() -> dict:
+    """The compiled kernels by name; compiled (or loaded from numba's on-disk cache) on first use."""
+    global _jit
+    if _jit is None:
         import numba
-        prange = numba.prange
-        module = globals()
+        namespace = dict(globals())
+        namespace["prange"] = numba.prange
         for name in _KERNEL_NAMES:
+            fn = globals()[name]
+            copy = types.FunctionType(fn.__code__, namespace, fn.__name__, fn.__defaults__, fn.__closure__)
+            copy.__qualname__, copy.__module__, copy.__doc__ = fn.__qualname__, fn.__module__, fn.__doc__
             options = dict(_JIT_OPTIONS)
-            if name == "_evaluate_parallel":
+            if name in _PARALLEL:
                 options["parallel"] = True
             elif name in _INLINED:
                 options["inline"] = "always"
-            module[name] = numba.njit(**options)(module[name])
-        _compiled_ready = True
+            namespace[name] = numba.njit(**options)(copy)
+        _jit = namespace
+    return _jit
 
 
 # Layout of the kernel's parameter array (see _kernel_parameters).
 (_P_LX, _P_LY, _P_LZ, _P_R0, _P_R1, _P_R2, _P_U0, _P_U1, _P_U2, _P_F0, _P_F1, _P_F2,
  _P_MODE_H, _P_TAN_A, _P_A, _P_MODE_V, _P_TAN_B, _P_B, _P_USE_FULL, _P_MIN, _P_FULL,
- _P_OUT_VALUE, _P_OUT_SOURCE, _P_INVISIBLE_BEHIND, _P_RANGE_SQ, _P_MARGIN, _P_COUNT) = range(27)
+ _P_OUT_VALUE, _P_OUT_SOURCE, _P_INVISIBLE_BEHIND, _P_RANGE_SQ, _P_MARGIN, _P_FRAME_LOW, _P_COUNT) = range(28)
+_P_FRAME = _P_R0       # r, u, f: nine doubles from here; their rounding errors: nine from _P_FRAME_LOW
 
 
 @_kernel
@@ -504,6 +592,9 @@ def _falloff_sample(px, py, pz, p, out_i, out_s, k):
     x = dx * p[_P_R0] + dy * p[_P_R1] + dz * p[_P_R2]
     y = dx * p[_P_U0] + dy * p[_P_U1] + dz * p[_P_U2]
     z = dx * p[_P_F0] + dy * p[_P_F1] + dz * p[_P_F2] + 0.0
+    if _near_pole(x, y, z):
+        x, y, z = _accurate_components(px[k], py[k], pz[k], p[_P_LX], p[_P_LY], p[_P_LZ],
+                                       p[_P_FRAME:_P_FRAME + 9], p[_P_FRAME_LOW:_P_FRAME_LOW + 9])
     both_narrow = (p[_P_MODE_H] == _NARROW) & (p[_P_MODE_V] == _NARROW)
     m = _max_ratio(abs(x), abs(y), z, p[_P_A], p[_P_B], p[_P_MARGIN], both_narrow)
     minimum, full = p[_P_MIN], p[_P_FULL]
@@ -567,7 +658,7 @@ def observer_intensity(light: Light, x, y=None, z=None, *, out_intensity: np.nda
     if chunk < 1:
         raise EvaluationError(f"chunk must be positive, not {chunk}")
     params = _kernel_parameters(light)
-    _compiled()
+    kernels = _compiled()
     if threads != 1 and n >= PARALLEL_MIN_SAMPLES:
         import numba
         previous = numba.get_num_threads()
@@ -576,11 +667,11 @@ def observer_intensity(light: Light, x, y=None, z=None, *, out_intensity: np.nda
         try:
             # A few blocks per thread, so that a thread whose block is mostly inside the lobe (slower) is not
             # the one the others wait for.
-            bad = _evaluate_parallel(xs, ys, zs, params, intensity, source, chunk, 4 * wanted)
+            bad = kernels["_evaluate_parallel"](xs, ys, zs, params, intensity, source, chunk, 4 * wanted)
         finally:
             numba.set_num_threads(previous)
     else:
-        bad = _evaluate_serial(xs, ys, zs, params, intensity, source, chunk)
+        bad = kernels["_evaluate_serial"](xs, ys, zs, params, intensity, source, chunk)
     if bad >= 0:
         _raise_at_light(light, int(bad))
     return intensity, source

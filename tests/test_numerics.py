@@ -163,6 +163,26 @@ def test_plane_angles_near_the_axis_keep_their_digits():
         assert abs(h[0] - exact.h) < 1e-15 and abs(v[0] - exact.v) < 1e-15
 
 
+@pytest.mark.parametrize("distance", [1e-3, 1e-6, 1e-9, 1e-12])
+def test_plane_angles_near_the_poles_keep_their_digits(distance):
+    # Near the u axis h = atan2(x, z) has x and z both small: plain dot products would leave them a few ulps of |w|
+    # off, which is eps/distance rad of h.
+    light = make_light(direction=(0.6, -0.48, 0.64), vertical=(0.0, 0.28, 0.96), widths=(1.0, 4.0), minimum=0.1,
+                       secondary=None, position=(3.0, -7.0, 11.0))
+    r, u, f = nm.light_frame(light.lobe.light_direction, light.lobe.vertical_axis)
+    for t in (0.3, 1.9, 4.0):
+        offset = distance * (math.cos(t) * r + math.sin(t) * f)
+        for pole in (u, -u, r):
+            observer = np.array(light.position) + 40.0 * (pole + offset)
+            h, v = nm.plane_angles(light, observer[None, :])
+            exact = mpr.exact_observer(light, observer)
+            assert abs(math.remainder(h[0] - exact.h, 2 * math.pi)) <= 1e-15
+            assert abs(math.remainder(v[0] - exact.v, 2 * math.pi)) <= 1e-15
+            intensity, _ = both_paths(light, observer[None, :])
+            if exact.jump_distance > 1e-12:
+                assert abs(intensity[0] - exact.intensity) <= TOL
+
+
 def test_omnidirectional_light_has_no_angles():
     light = make_light(omni=True)
     h, v = nm.plane_angles(light, np.array([[1.0, 2.0, 3.0]]))
@@ -568,9 +588,10 @@ def test_plane_angles_against_multi_precision(data):
         exact = mpr.exact_observer(light, observer)
         if exact.h is None or exact.jump_distance <= 1e-12:
             continue
-        # Differences of 2pi at the cut atan2 = +-pi are no error: compare on the circle.
-        assert abs(math.remainder(h[k] - exact.h, 2 * math.pi)) <= 1e-14
-        assert abs(math.remainder(v[k] - exact.v, 2 * math.pi)) <= 1e-14
+        # Differences of 2pi at the cut atan2 = +-pi are no error: compare on the circle. A few ulps of |w| in
+        # the components are up to 1e-14 rad at the edge of numerics.POLE_ZONE; nearer a pole they are redone.
+        assert abs(math.remainder(h[k] - exact.h, 2 * math.pi)) <= 2e-14
+        assert abs(math.remainder(v[k] - exact.v, 2 * math.pi)) <= 2e-14
 
 
 angles = st.floats(-math.pi, math.pi)
