@@ -161,6 +161,12 @@ class Samples:
         return (None, self.primary_rgb, self.secondary_rgb)[int(self.source[k])]
 
 
+#: Fewer observer samples than this are evaluated by the plain-numpy path: importing numba and loading its compiled
+#: kernel costs a second or two per process, more than numpy spends on tens of thousands of samples. Both paths give
+#: the same answers (the tests hold them to each other; they may differ in the last ulp of an intensity).
+COMPILED_MIN_SAMPLES = 50_000
+
+
 def evaluate_light(light: Light, *, positions=None, angles=None) -> Samples:
     """Evaluate one light at observer positions (N x 3) or at plane-angle pairs (N x 2): give exactly one.
 
@@ -172,7 +178,10 @@ def evaluate_light(light: Light, *, positions=None, angles=None) -> Samples:
     if positions is not None:
         points = _as_matrix(positions, 3, "observer positions")
         h, v = numerics.plane_angles(light, points)
-        intensity, source = numerics.observer_intensity(light, points)
+        if len(points) >= COMPILED_MIN_SAMPLES:
+            intensity, source = numerics.observer_intensity(light, points)
+        else:
+            intensity, source = numerics.observer_intensity_numpy(light, points)
     else:
         pairs = _as_matrix(angles, 2, "plane-angle pairs")
         h, v = pairs[:, 0].copy(), pairs[:, 1].copy()

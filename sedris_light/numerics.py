@@ -33,9 +33,16 @@ otherwise a cheap arctangent with a proven error bound picks the axis, and only 
 to call are both computed.
 
 Accuracy (SPEC 4): the frame is correctly rounded and w = P - L is formed before rotating, so each frame component
-carries an absolute error of a few ulps of |w|, and each angle a few 1e-16 rad. The intensity inside a lobe has
-slope (full - min)/a per radian, so its error is about 2e-16*(full - min)/a: within 1e-12 for every half-width
-above about 2e-4 rad. Narrower lobes are narrower than the rounding of the observer's direction itself.
+carries an absolute error of a few ulps of |w|, and each angle a few 1e-16 rad, except near the poles of the angles
+(the u axis, where h = atan2(x, z) has both arguments small, and the r axis for v): there the components are formed
+again in double-double arithmetic (see POLE_ZONE). The intensity inside a lobe has slope (full - min)/a per radian,
+so its error is about 2e-16*(full - min)/a: within 1e-12 for every half-width above about 2e-4 rad. Narrower lobes
+are narrower than the rounding of the observer's direction itself. The tests check all this against a 50-digit
+evaluation (tests/mp_reference.py).
+
+Threads: the kernel splits large inputs into a few contiguous blocks per thread (numba prange; numba's thread
+count, or ``threads=``). It is memory- and vector-bound, so threads help only where there are cores with their own
+bandwidth; on the 2-vCPU development machine two threads measured no faster than one.
 """
 from __future__ import annotations
 
@@ -57,10 +64,13 @@ SOURCE_SECONDARY = 2
 SOURCE_NAMES = ("none", "primary", "secondary")
 
 #: Samples per block that the kernel classifies in one vectorised pass before it revisits the block's inside
-#: samples; the block's inputs (3 x 8 bytes a sample) then are still in L2 cache for the second pass. Measured on
-#: the development machine (benchmarks/eval_bench.py --chunks): 1024 to 16384 are all within 2%; 4096 is in the middle.
+#: samples; the block's inputs and outputs (33 bytes a sample) then are still in L2 cache for the second pass.
+#: Measured with benchmarks/eval_bench.py --chunks (10M observers, 40 x 20 degree lobe, ratio to the streaming
+#: baseline): 256: 0.57, 1024: 0.67, 2048 to 16384: 0.71 to 0.73, 65536: 0.60, 262144: 0.49 (the block outgrows
+#: the 2 MB L2). 4096 sits on the plateau with room for a smaller L2.
 DEFAULT_CHUNK = 4096
-#: Chunk of the plain-numpy reference: its temporaries (about a dozen float64 arrays) stay in L2 at this size.
+#: Chunk of the plain-numpy reference: its temporaries (about a dozen float64 arrays) stay in L2 at this size;
+#: 16384 and 65536 measured alike, 4096 and 262144 each 1.7 times slower.
 NUMPY_CHUNK = 16384
 #: Below this many samples the serial kernel is used: starting threads costs more than it saves.
 PARALLEL_MIN_SAMPLES = 1 << 18

@@ -104,6 +104,16 @@ def test_evaluate_observers_gives_their_angles():
     assert samples.h[0] == 0.0 and samples.h[1] == pytest.approx(math.pi / 4, abs=1e-16)
 
 
+def test_evaluate_small_and_large_inputs_agree(monkeypatch):
+    light = make_light(widths=(0.7, 0.35), minimum=0.2, secondary=0.6)
+    observers = np.random.default_rng(1).standard_normal((500, 3))
+    small = ev.evaluate_light(light, positions=observers)
+    monkeypatch.setattr(ev, "COMPILED_MIN_SAMPLES", 1)
+    large = ev.evaluate_light(light, positions=observers)
+    np.testing.assert_array_equal(small.source, large.source)
+    np.testing.assert_allclose(small.intensity, large.intensity, rtol=0, atol=1e-15)
+
+
 def test_evaluate_errors():
     light = seed_example_1()
     with pytest.raises(EvaluationError, match="sample 1 "):
