@@ -1,7 +1,8 @@
 """The library side of ``sedris-light evaluate`` (SPEC 6): samples in, what each light shows out.
 
 * :func:`parse_angle`, :func:`parse_pair`, :func:`parse_triple` read ``--at H,V`` and ``--observer X,Y,Z`` values;
-  a malformed one raises a :class:`SampleSyntaxError` (the CLI's exit 2: the command line itself is wrong).
+  a malformed one raises a :class:`SampleSyntaxError` (also named ``AngleSyntaxError``; the CLI's exit 2: the
+  command line itself is wrong).
 * :func:`read_samples_csv` reads ``--samples FILE.csv``; a bad file raises :class:`SamplesFileError` naming the file
   and line (exit 1: a named input is wrong).
 * :func:`evaluate_light` evaluates one light (SPEC 4, :mod:`sedris_light.numerics`) into :class:`Samples`.
@@ -34,11 +35,13 @@ from .lights import Light, Vec3
 
 
 class SampleSyntaxError(SedrisLightError):
-    """A sample given on the command line that does not parse (``--at``, ``--observer``): a malformed command line."""
+    """A sample given on the command line that does not parse: an angle that is neither a number (radians) nor a
+    number directly followed by ``deg``, an ``--at`` that is not two angles, an ``--observer`` that is not three
+    numbers. The CLI maps it to exit 2 (the command line itself is malformed)."""
 
 
-class AngleSyntaxError(SampleSyntaxError):
-    """An angle that is neither a number (radians) nor a number directly followed by ``deg``."""
+#: The same class, under the name the CLI catches for both ``--at`` and ``--observer``.
+AngleSyntaxError = SampleSyntaxError
 
 
 class SamplesFileError(SedrisLightError):

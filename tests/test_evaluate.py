@@ -32,6 +32,8 @@ def test_parse_angle_rejects(text):
 
 def test_syntax_errors_are_distinguishable_library_errors():
     assert issubclass(ev.AngleSyntaxError, ev.SampleSyntaxError)
+    with pytest.raises(ev.AngleSyntaxError):        # the CLI catches this name for --observer too
+        ev.parse_triple("1,2")
     assert issubclass(ev.SampleSyntaxError, SedrisLightError)
     assert not issubclass(ev.SamplesFileError, ev.SampleSyntaxError)      # a bad file is exit 1, not exit 2
     assert not issubclass(EvaluationError, ev.SampleSyntaxError)
