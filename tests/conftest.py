@@ -32,3 +32,8 @@ def run_cli(*args: str, **kwargs) -> subprocess.CompletedProcess:
 @pytest.fixture
 def seed_tree():
     return json.loads((SAMPLES / "pyramid-example-1.json").read_text())
+
+
+def sample_files() -> list[Path]:
+    """The bundled transmittals (what `sedris-light validate samples/*` sees: the shell skips dot files)."""
+    return sorted(p for p in SAMPLES.iterdir() if p.suffix in (".json", ".xml") and not p.name.startswith("."))

@@ -9,7 +9,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 import pytest
 
-from conftest import ROOT, SAMPLES, run_cli
+from conftest import ROOT, SAMPLES, run_cli, sample_files
 from sedris_light import api, batch
 from sedris_light.batch import BatchInput, ValidateOptions, expand_inputs, run_batch
 
@@ -19,7 +19,7 @@ CASES = ROOT / "tests" / "cases"
 @pytest.fixture
 def mixed_folder(tmp_path):
     """Several hundred files: valid, invalid, warnings — names chosen so sorting matters."""
-    sources = sorted((CASES / "invalid").glob("*")) + sorted((CASES / "warning").glob("*")) + sorted(SAMPLES.glob("*"))
+    sources = sorted((CASES / "invalid").glob("*")) + sorted((CASES / "warning").glob("*")) + sample_files()
     for i in range(3):
         for source in sources:
             sub = tmp_path / f"set{2 - i}"

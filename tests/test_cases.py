@@ -12,11 +12,12 @@ from pathlib import Path
 
 import pytest
 
+from conftest import sample_files
 from sedris_light.api import check_file
 
 CASES = Path(__file__).parent / "cases"
 EXPECTED = json.loads((CASES / "expected.json").read_text())
-SAMPLES = sorted((Path(__file__).parents[1] / "samples").glob("*.*"))
+SAMPLES = sample_files()
 
 
 @pytest.mark.parametrize("name", sorted(EXPECTED))

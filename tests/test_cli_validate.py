@@ -9,7 +9,7 @@ import jsonschema
 import pytest
 
 import sedris_light_schemas
-from conftest import ROOT, SAMPLES, run_cli
+from conftest import ROOT, SAMPLES, run_cli, sample_files
 
 REPORT_SCHEMA = json.loads(sedris_light_schemas.text("report.schema.json"))
 CASES = ROOT / "tests" / "cases"
@@ -22,7 +22,7 @@ def check_report(out: str) -> dict:
 
 
 def test_samples_validate(cli):
-    code, out, err = cli("validate", *sorted(SAMPLES.glob("*")))
+    code, out, err = cli("validate", *sample_files())
     assert code == 0, out + err
     assert "valid" in err
 
