@@ -656,8 +656,12 @@ def observer_intensity(light: Light, x, y=None, z=None, *, out_intensity: np.nda
 
     Positions as three float64 arrays x, y, z or one N x 3 array. ``out_intensity`` / ``out_source`` may be given
     to reuse buffers. ``threads``: None uses numba's thread count (``NUMBA_NUM_THREADS`` or
-    ``numba.set_num_threads``) for N >= :data:`PARALLEL_MIN_SAMPLES`; 1 never starts a thread. Raises
-    :class:`EvaluationError` (with ``sample_index``) for an observer at the light's position.
+    ``numba.set_num_threads``) for N >= :data:`PARALLEL_MIN_SAMPLES`; 1 never starts a thread (numba's OpenMP
+    layer is thread-safe but not fork-safe: a process that forks workers after a parallel call should pass 1).
+    Raises :class:`EvaluationError` (with ``sample_index``) for an observer at the light's position.
+
+    The first call in a process imports numba and compiles the kernel, or loads it from numba's cache beside this
+    file (a second or two either way); for a handful of samples :func:`observer_intensity_numpy` is cheaper.
     """
     xs, ys, zs = _as_xyz(x, y, z)
     n = xs.shape[0]

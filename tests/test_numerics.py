@@ -225,6 +225,21 @@ def test_inside_formula_and_use_full_intensity():
     assert list(nm.angle_intensity(full_light, [0.1, 0.0, 0.3], [0.0, 0.2, 0.1])[0]) == [0.8] * 3
 
 
+def test_minimum_above_full_rises_away_from_the_axis():
+    light = make_light(widths=(1.0, 1.0), full=0.3, minimum=0.8, secondary=None)
+    intensity, _ = nm.angle_intensity(light, [0.0, 0.25, 0.49, 0.6], [0.0, 0.0, 0.0, 0.0])
+    assert intensity == pytest.approx([0.3, 0.8 + 0.5 * (0.3 - 0.8), 0.8 + 0.02 * (0.3 - 0.8), 0.8], abs=1e-15)
+
+
+def test_active_light_value_does_not_gate_evaluation():
+    import dataclasses
+    light = make_light(minimum=0.2, secondary=None)
+    for active in (False, True):
+        switched = dataclasses.replace(light, active_light_value=active)
+        assert both_paths(switched, horizontal_observer(0.1))[1][0] == nm.SOURCE_PRIMARY
+        assert nm.angle_intensity(switched, [0.1], [0.0])[1][0] == nm.SOURCE_PRIMARY
+
+
 @pytest.mark.parametrize("minimum, secondary, want", [(0.3, 0.6, (0.3, 2)), (0.0, 0.6, (0.6, 2)),
                                                       (0.3, None, (0.3, 1)), (0.0, None, (0.0, 0))])
 def test_outside_rules(minimum, secondary, want):
