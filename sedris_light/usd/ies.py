@@ -1,0 +1,316 @@
+"""IES (LM-63-2002) profiles of pyramid lobes, for renderers that read ``inputs:shaping:ies:file``.
+
+One file per distinct lobe: lights whose profile parameters are equal share one file, named by a hash of those
+parameters (``lobe_<12 hex>.ies``), so names are stable between runs.
+
+Conventions
+-----------
+- Photometry type C, full sphere: vertical angles gamma 0..180 degrees, gamma = 0 along the light direction f (the
+  light's local -Z, where UsdLux lights shine); horizontal angles C 0..360 degrees, C = 0 towards r (local +X, the
+  lobe's horizontal axis) and C = 90 towards u (local +Y, the vertical axis). A direction is
+  x = sin(gamma)cos(C), y = sin(gamma)sin(C), z = cos(gamma) in the frame (r, u, f) of SPEC 4, and its plane angles
+  are h = atan2(x, z), v = atan2(y, z).
+- Values: the intensity SPEC 4 gives for that direction (angle samples have no distance, so the extinguishing
+  range plays no part), whatever colour is seen (IES carries no colour), divided by the primary full intensity (the
+  light's ``inputs:intensity``), so that a renderer's intensity x profile is the SEDRIS intensity. With a primary
+  full intensity of 0 the values are the intensities themselves. Absolute photometry (lumens -1, multiplier 1).
+- Grid: uniform, the same step for gamma and C, the coarsest of :data:`CANDIDATE_STEPS` whose bilinear
+  interpolation (in C and gamma) stays within the tolerance of the exact profile away from the lobe's jumps. It is
+  checked by evaluating between grid points (five points in every cell); a cell whose corners or sample lie on
+  different sides of a jump (a lobe edge where the value jumps, the plane z = 0 with invisible_behind) is within one
+  grid step of that jump, where the error is the jump itself, and is not held to the tolerance. A lobe that wraps
+  behind the light's plane (a half-width above pi/2) also has point discontinuities in it: at +-r when a > pi/2
+  (and at +-u when b > pi/2) every value of the other plane angle meets (v = atan2(y, z) as y, z -> 0), so the
+  profile fans out around that direction and bilinear interpolation errs by about the same amount a given number of
+  grid steps away, whatever the step. No grid converges there; directions within :data:`SINGULAR_EXCLUSION_DEGREES`
+  of such a point count as at the jump. A grid passes when the sampled error is within :data:`ACCEPT_SHARE` of the
+  tolerance.
+- Resolution: that rule alone would pass any grid coarser than the lobe (all of a narrow lobe is within one step
+  of its edge), so the step is also at most half the smaller half-width: at least two steps from the axis to the
+  nearest edge, so the profile shows the lobe and its falloff. (An empty lobe, a width of 0, has no such limit.)
+"""
+from __future__ import annotations
+
+import hashlib
+import math
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Iterable, Sequence
+
+import numpy as np
+
+from .. import atomic
+from ..errors import OutputError
+from ..lights import Light
+from .errors import UsdExportError
+
+#: Grid steps tried, coarse to fine, in degrees (each divides 180 and 360).
+#: Grid steps tried, coarse to fine, in degrees. Each divides 90, so the axes and the four directions +-r, +-u in the
+#: light's plane are grid points.
+CANDIDATE_STEPS: tuple[float, ...] = (90.0, 45.0, 30.0, 22.5, 15.0, 10.0, 7.5, 5.0, 3.0, 2.5, 2.0, 1.5, 1.25, 1.0,
+                                      0.75, 0.5, 0.3, 0.25)
+
+# Where, inside a cell (fractions of the step in C and gamma), the interpolation is checked: a 6 x 6 lattice of
+# interior points and the midpoints of two cell sides.
+_LATTICE = tuple((k + 0.5) / 6 for k in range(6))
+_CELL_SAMPLES = tuple((fc, fg) for fc in _LATTICE for fg in _LATTICE) + ((0.5, 0.0), (0.0, 0.5))
+#: A grid is accepted when the sampled error is within this share of the tolerance: sampling finds a lower bound of
+#: the largest error in a cell, and the margin covers what falls between the samples.
+ACCEPT_SHARE = 0.85
+#: The neighbourhood of a point discontinuity (see the module) that is not held to the tolerance, in degrees.
+SINGULAR_EXCLUSION_DEGREES = 5.0
+_COS_SINGULAR = math.cos(math.radians(SINGULAR_EXCLUSION_DEGREES))
+
+
+@dataclass(frozen=True, slots=True)
+class ProfileParameters:
+    """What a lobe's profile depends on; equal parameters give the same file."""
+    horizontal_width: float
+    vertical_width: float
+    use_full_intensity: bool
+    minimum_colour_intensity: float
+    invisible_behind: bool
+    full_intensity: float
+    secondary_full_intensity: float | None
+
+    @classmethod
+    def of(cls, light: Light) -> "ProfileParameters":
+        if light.lobe is None:
+            raise ValueError("an omnidirectional light has no lobe to profile")
+        return cls(light.lobe.horizontal_width, light.lobe.vertical_width, light.use_full_intensity,
+                   light.minimum_colour_intensity, light.invisible_behind, light.primary.full_intensity,
+                   light.secondary.full_intensity if light.secondary is not None else None)
+
+    @property
+    def outside_intensity(self) -> float:
+        """SPEC 4 outside the lobe (not hidden): the secondary at min, or at its own full intensity when min = 0;
+        without one, the primary at min (0 when min = 0)."""
+        if self.secondary_full_intensity is not None and self.minimum_colour_intensity == 0.0:
+            return self.secondary_full_intensity
+        return self.minimum_colour_intensity
+
+    @property
+    def edge_intensity(self) -> float:
+        """The intensity just inside the lobe's edge."""
+        return self.full_intensity if self.use_full_intensity else self.minimum_colour_intensity
+
+    @property
+    def scale(self) -> float:
+        return self.full_intensity if self.full_intensity > 0.0 else 1.0
+
+    def file_name(self) -> str:
+        digest = hashlib.sha1(repr(tuple(getattr(self, f) for f in self.__slots__)).encode()).hexdigest()
+        return f"lobe_{digest[:12]}.ies"
+
+
+@dataclass(frozen=True)
+class IesProfile:
+    """A profile on its grid: ``candela[i][j]`` at horizontal angle ``horizontal_angles[i]`` and vertical angle
+    ``vertical_angles[j]`` (degrees); ``max_error`` is the largest interpolation error found away from jumps."""
+    parameters: ProfileParameters
+    step: float
+    vertical_angles: np.ndarray
+    horizontal_angles: np.ndarray
+    candela: np.ndarray
+    max_error: float
+    tolerance: float
+
+
+# -- the exact profile ----------------------------------------------------------------------------------------------
+
+def _directions(c_degrees: np.ndarray, gamma_degrees: np.ndarray):
+    """Frame components (x, y, z) of the directions at (C, gamma); exact zeros on the axis planes, so that samples
+    on z = 0 are in the light's plane (not behind) and edges are decided as SPEC 4 says."""
+    c = np.radians(c_degrees)
+    g = np.radians(gamma_degrees)
+    sin_g = np.where(gamma_degrees == 180.0, 0.0, np.sin(g))
+    x = sin_g * np.where(np.mod(c_degrees, 180.0) == 90.0, 0.0, np.cos(c))
+    y = sin_g * np.where(np.mod(c_degrees, 180.0) == 0.0, 0.0, np.sin(c))
+    z = np.where(gamma_degrees == 90.0, 0.0, np.cos(g))
+    return x, y, z
+
+
+def profile_values(parameters: ProfileParameters, c_degrees, gamma_degrees) -> tuple[np.ndarray, np.ndarray]:
+    """(values, region) at the given angles: the profile (intensity / scale) and a label of the side of every jump
+    the direction is on (directions with equal labels have no jump between them; -1 near a point discontinuity)."""
+    c_degrees = np.asarray(c_degrees, dtype=np.float64)
+    gamma_degrees = np.asarray(gamma_degrees, dtype=np.float64)
+    x, y, z = _directions(c_degrees, gamma_degrees)
+    a = parameters.horizontal_width / 2
+    b = parameters.vertical_width / 2
+    ah = np.abs(np.arctan2(x, z))
+    av = np.abs(np.arctan2(y, z))
+    inside = (ah < a) & (av < b)
+    full, minimum = parameters.full_intensity, parameters.minimum_colour_intensity
+    if parameters.use_full_intensity:
+        inside_values = np.full(ah.shape, full)
+    else:
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = np.maximum(np.where(a > 0, ah / a, np.inf), np.where(b > 0, av / b, np.inf))
+        inside_values = minimum + (1.0 - ratio) * (full - minimum)
+    values = np.where(inside, inside_values, parameters.outside_intensity)
+    region = np.zeros(values.shape, dtype=np.int8)
+    if parameters.edge_intensity != parameters.outside_intensity:
+        region += inside.astype(np.int8)
+    if parameters.invisible_behind:
+        hidden = z < 0.0
+        values = np.where(hidden, 0.0, values)
+        region += 2 * hidden.astype(np.int8)
+    # Around +-r (when a > pi/2) and +-u (when b > pi/2) the profile fans out: a negative label marks those
+    # neighbourhoods, which are never held to the tolerance (see interpolation_error).
+    if a > math.pi / 2:
+        region = np.where(np.abs(x) > _COS_SINGULAR, np.int8(-1), region)
+    if b > math.pi / 2:
+        region = np.where(np.abs(y) > _COS_SINGULAR, np.int8(-1), region)
+    return values / parameters.scale, region
+
+
+# -- the grid -------------------------------------------------------------------------------------------------------
+
+def _grid(parameters: ProfileParameters, step: float):
+    n_gamma = int(round(180.0 / step)) + 1
+    n_c = int(round(360.0 / step)) + 1
+    gammas = np.array([round(k * step, 9) for k in range(n_gamma)])
+    cs = np.array([round(k * step, 9) for k in range(n_c)])
+    values, region = profile_values(parameters, cs[:, None], gammas[None, :])
+    return cs, gammas, values, region
+
+
+def interpolation_error(parameters: ProfileParameters, step: float, grid=None) -> float:
+    """The largest bilinear-interpolation error of the grid of ``step`` degrees, away from jumps (see the module)."""
+    cs, gammas, values, region = grid if grid is not None else _grid(parameters, step)
+    # Beyond the cone that holds the lobe (plus a step) the profile is constant on each side of z = 0, so
+    # interpolation is exact there; only the cells that reach into the cone are checked.
+    from .placement import cone_angle_degrees
+    reach = cone_angle_degrees(parameters.horizontal_width, parameters.vertical_width) + step
+    if parameters.invisible_behind:
+        reach = max(reach, 90.0 + step)
+    last_row = min(len(gammas) - 1, int(math.ceil(reach / step)))
+    # The profile depends on |x| and |y| only, so it is the same in the four quadrants of C, and so is the grid
+    # (every step divides 90): checking the cells of 0 <= C <= 90 checks them all.
+    quadrant_cells = int(round(90.0 / step))
+    worst = 0.0
+    for fc, fg in _CELL_SAMPLES:
+        i = np.arange(quadrant_cells)[:, None]
+        j = np.arange(last_row)[None, :]
+        c = cs[i] + fc * step
+        g = gammas[j] + fg * step
+        exact, sample_region = profile_values(parameters, c, g)
+        v00, v10, v01, v11 = values[i, j], values[i + 1, j], values[i, j + 1], values[i + 1, j + 1]
+        interpolated = (v00 * (1 - fc) * (1 - fg) + v10 * fc * (1 - fg) + v01 * (1 - fc) * fg + v11 * fc * fg)
+        r = sample_region
+        same_side = ((region[i, j] == r) & (region[i + 1, j] == r) & (region[i, j + 1] == r) &
+                     (region[i + 1, j + 1] == r) & (r >= 0))
+        errors = np.abs(interpolated - exact)[same_side]
+        if errors.size:
+            worst = max(worst, float(errors.max()))
+    return worst
+
+
+def resolution_limit(parameters: ProfileParameters) -> float:
+    """The largest step (degrees) that resolves the lobe: half the smaller half-width (inf for an empty lobe)."""
+    smaller = min(parameters.horizontal_width, parameters.vertical_width) / 2
+    return math.degrees(smaller) / 2 if smaller > 0.0 else math.inf
+
+
+def ies_profile(parameters: ProfileParameters, tolerance: float) -> IesProfile:
+    """The profile on the coarsest candidate grid within ``tolerance`` (in the file's units: intensity / scale)."""
+    if not (isinstance(tolerance, (int, float)) and math.isfinite(tolerance) and tolerance > 0.0):
+        raise UsdExportError(f"the IES tolerance must be a positive number, not {tolerance!r}")
+    tolerance = float(tolerance)
+    error = math.inf
+    limit = resolution_limit(parameters)
+    steps = [s for s in CANDIDATE_STEPS if s <= limit] or [CANDIDATE_STEPS[-1]]
+    for step in steps:
+        grid = _grid(parameters, step)
+        error = interpolation_error(parameters, step, grid)
+        if error <= ACCEPT_SHARE * tolerance:
+            cs, gammas, values, _ = grid
+            return IesProfile(parameters, step, gammas, cs, values, error, tolerance)
+    raise UsdExportError(f"no IES grid down to {CANDIDATE_STEPS[-1]} degrees keeps the interpolation error within "
+                         f"{tolerance} (the finest gives {error:.3g}); use a larger --ies-tolerance")
+
+
+# -- the file -------------------------------------------------------------------------------------------------------
+
+def _number(value: float) -> str:
+    text = format(float(value), ".10g")
+    return "0" if text in ("-0", "0") else text
+
+
+def _wrapped(values: Iterable[float], per_line: int = 10) -> list[str]:
+    items = [_number(v) for v in values]
+    return [" ".join(items[k:k + per_line]) for k in range(0, len(items), per_line)]
+
+
+def render_ies(profile: IesProfile) -> str:
+    """The LM-63-2002 text of a profile (CRLF line ends, as the standard asks; lines well under 256 characters)."""
+    p = profile.parameters
+    lines = [
+        "IESNA:LM-63-2002",
+        "[TEST] sedris-light lobe profile",
+        "[MANUFAC] sedris-light",
+        f"[LUMCAT] {p.file_name()[:-4]}",
+        "[LUMINAIRE] SEDRIS Pyramid_Directional_Light lobe",
+        f"[OTHER] horizontal_width={p.horizontal_width!r} vertical_width={p.vertical_width!r} "
+        f"use_full_intensity={p.use_full_intensity} minimum_colour_intensity={p.minimum_colour_intensity!r}",
+        f"[MORE] invisible_behind={p.invisible_behind} full_intensity={p.full_intensity!r} "
+        f"secondary_full_intensity={p.secondary_full_intensity!r}",
+        f"[MORE] values are intensity / {p.scale!r}; gamma 0 = light direction (-Z), C 0 = +X, C 90 = +Y",
+        f"[MORE] grid step {profile.step} deg; bilinear error {profile.max_error:.3g} <= {profile.tolerance!r} "
+        "away from jumps",
+        "TILT=NONE",
+        f"1 -1 1 {len(profile.vertical_angles)} {len(profile.horizontal_angles)} 1 2 0 0 0",
+        "1 1 0",
+    ]
+    lines += _wrapped(profile.vertical_angles)
+    lines += _wrapped(profile.horizontal_angles)
+    for row in profile.candela:
+        lines += _wrapped(row)
+    return "\r\n".join(lines) + "\r\n"
+
+
+def write_ies(lights: Iterable[Light], tolerance: float, folder: str | os.PathLike) -> list[Path | None]:
+    """Write one profile per distinct lobe of ``lights`` into ``folder`` (created if missing).
+
+    Returns, for each light in order, the path of its profile (None for an omnidirectional light). Each file is
+    written atomically; a file that already holds the same text is left alone.
+    """
+    folder = Path(folder)
+    try:
+        folder.mkdir(exist_ok=True)
+    except OSError as exc:
+        raise OutputError(f"cannot create the IES folder {folder}: {exc.strerror}", path=str(folder)) from None
+    written: dict[ProfileParameters, Path] = {}
+    result: list[Path | None] = []
+    for light in lights:
+        if light.lobe is None:
+            result.append(None)
+            continue
+        parameters = ProfileParameters.of(light)
+        path = written.get(parameters)
+        if path is None:
+            path = folder / parameters.file_name()
+            text = render_ies(ies_profile(parameters, tolerance))
+            if not (path.is_file() and path.read_text(encoding="ascii", errors="replace") == text):
+                atomic.write_text(path, text)
+            written[parameters] = path
+        result.append(path)
+    return result
+
+
+@dataclass(frozen=True)
+class IesFiles:
+    """The profiles of a stage: every file written, and each directional light's file by (group, light) index."""
+    files: tuple[Path, ...]
+    by_light: dict[tuple[int, int], Path]
+
+
+def write_ies_profiles(groups: Sequence, tolerance: float, folder: str | os.PathLike) -> IesFiles:
+    """:func:`write_ies` over the lights of every group (one file per distinct lobe across the whole stage)."""
+    lights = [(gi, li, light) for gi, group in enumerate(groups) for li, light in enumerate(group.lights)]
+    paths = write_ies([light for _, _, light in lights], tolerance, folder)
+    by_light = {(gi, li): path for (gi, li, _), path in zip(lights, paths) if path is not None}
+    files = tuple(dict.fromkeys(by_light.values()))
+    return IesFiles(files=files, by_light=by_light)
