@@ -4,10 +4,11 @@
 * ``geocentric-harbour.json`` / ``.xml`` — 10 harbour lights at Earth-centred (ECEF) coordinates;
 * ``aggregate-example.json`` / ``.xml`` — lights inside DRM aggregate containers (valid, with warnings).
 
-Usage: ``python samples/.generator/make_runway.py [--out DIR]`` (default: ``samples/``). Standard library only;
-the output is deterministic (``tests/test_xsd.py`` regenerates it and compares bytes). The script lives in a
-hidden subfolder so that ``sedris-light validate samples/*`` is handed only transmittals: the shell's ``*``
-skips dot names, and the validator refuses both a file that is not a transmittal and a folder without any.
+Usage: ``python samples/.make_runway.py [--out DIR]`` (default: ``samples/``). Standard library only;
+the output is deterministic (``tests/test_xsd.py`` regenerates it and compares bytes). The script's name
+starts with a dot so that ``sedris-light validate samples/*`` is handed only transmittals (the shell's ``*``
+skips dot names; the validator refuses a named file that is not a transmittal, and a named folder
+without one).
 
 Runway layout (X east along the runway, Y north, Z up; runway 09/27, 3,000 m x 45 m, from x = 0 to x = 3,000):
 
@@ -64,7 +65,7 @@ import tempfile
 from pathlib import Path
 from xml.sax.saxutils import escape
 
-SAMPLES = Path(__file__).resolve().parent.parent
+SAMPLES = Path(__file__).resolve().parent
 
 # ------------------------------------------------------------------------------------------------ the tree
 # Objects are built in the JSON form of SPEC 2 (class, id, associations, fields, components) and written to both

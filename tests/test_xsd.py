@@ -31,7 +31,7 @@ ROOT = Path(__file__).resolve().parent.parent
 XSD = ROOT / "schemas" / "transmittal.xsd"
 MAKE_XSD = ROOT / "schemas" / "make_xsd.py"
 SAMPLES = ROOT / "samples"
-GENERATOR = SAMPLES / ".generator" / "make_runway.py"
+GENERATOR = SAMPLES / ".make_runway.py"
 INVALID = Path(__file__).resolve().parent / "cases" / "xsd_invalid"
 XS = "{http://www.w3.org/2001/XMLSchema}"
 
@@ -563,7 +563,7 @@ def test_generated_samples_are_up_to_date(tmp_path):
     assert written, "the generator wrote nothing"
     for name in written:
         assert (SAMPLES / name).read_bytes() == (tmp_path / name).read_bytes(), \
-            f"samples/{name} is stale: run python samples/.generator/make_runway.py"
+            f"samples/{name} is stale: run python samples/.make_runway.py"
 
 
 def _xml_to_tree(element) -> dict:
