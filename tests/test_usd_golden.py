@@ -42,3 +42,18 @@ def test_seed_example_matches_golden(tmp_path, golden_name):
         shutil.copyfile(written, golden)
     assert golden.exists(), f"missing {golden}; regenerate as this module's docstring says"
     assert _as_usd_prints_it(written) == _as_usd_prints_it(golden)
+
+
+@pytest.mark.parametrize("golden_name", sorted(SCENES))
+def test_bundled_sample_gives_the_same_stage(tmp_path, golden_name):
+    # The lights built by hand above are the ones the project's reader makes of samples/<name>.json.
+    api = pytest.importorskip("sedris_light.api")
+    name, _ = SCENES[golden_name]
+    sample = Path(__file__).resolve().parents[1] / "samples" / f"{name}.json"
+    if not sample.exists():
+        pytest.skip(f"no {sample.name}")
+    loaded = api.load(sample)
+    written = tmp_path / golden_name
+    write_stage([LightGroup(loaded.transmittal.name, loaded.transmittal.srf, loaded.lights)], written,
+                sources=[f"{name}.json"], version="golden")
+    assert _as_usd_prints_it(written) == _as_usd_prints_it(GOLDEN / golden_name)

@@ -8,8 +8,9 @@ The hierarchy, the intensity and colour mapping and the geocentric origin are do
 :mod:`.placement` and :mod:`.reader`.
 """
 from .errors import UsdExportError, UsdImportError
+from .ies import write_ies
 from .reader import read_stage, read_stage_groups
 from .writer import LightGroup, LightSamples, StageSummary, write_stage
 
 __all__ = ["LightGroup", "LightSamples", "StageSummary", "UsdExportError", "UsdImportError", "read_stage",
-           "read_stage_groups", "write_stage"]
+           "read_stage_groups", "write_ies", "write_stage"]
