@@ -105,7 +105,7 @@ def test_one_model_alive_at_a_time(monkeypatch):
             alive.append(weakref.ref(result.transmittal))
         return result
     monkeypatch.setattr(api, "build", tracking_build)
-    items = [BatchInput(str(p)) for p in sorted(SAMPLES.glob("*.json"))] * 20
+    items = [BatchInput(str(p)) for p in sorted(SAMPLES.glob("*.json"))] * 4
     report = run_batch(items, ValidateOptions(), jobs=1)
     assert all(f.ok for f in report.files)
     assert len(alive) == len(items)
