@@ -4,6 +4,8 @@
     python benchmarks/usd_bench.py --quick    # 10,000 lights
     python benchmarks/usd_bench.py --lights N --repeat R
 
+From another script: ``measure(count, repeat)`` returns the same figures as a dict.
+
 Prints ``name: value`` lines, among them ``convert_sdf_time_ratio`` and ``convert_sdf_memory_ratio`` (bars: <= 1.5).
 
 Each side runs in a fresh Python process, so neither inherits the other's heap:
@@ -232,6 +234,35 @@ def check_same_scene(folder: Path, count: int = 300) -> None:
         raise SystemExit("usd_bench: the library and the bare script do not write the same scene")
 
 
+def measure(count: int, repeat: int = 3) -> dict[str, float]:
+    """Every figure of this benchmark for ``count`` lights, as ``{name: value}`` (for benchmarks/run.py too)."""
+    if str(REPO) not in sys.path:
+        sys.path.insert(0, str(REPO))
+    with tempfile.TemporaryDirectory(prefix="usd_bench_") as tmp:
+        folder = Path(tmp)
+        check_same_scene(folder)
+        runs = {"library": [], "bare": []}
+        for _ in range(max(1, repeat)):
+            for side in ("library", "bare"):
+                out = folder / f"{side}.usdc"
+                runs[side].append(_run_worker(side, count, out))
+                out.unlink()
+    library_seconds = min(r["seconds"] for r in runs["library"])
+    bare_seconds = min(r["seconds"] for r in runs["bare"])
+    library_peak = min(r["peak_bytes"] for r in runs["library"])
+    bare_peak = min(r["peak_bytes"] for r in runs["bare"])
+    return {
+        "convert_lights": count,
+        "convert_library_seconds": round(library_seconds, 3),
+        "convert_bare_sdf_seconds": round(bare_seconds, 3),
+        "convert_library_peak_mb": round(library_peak / 1e6, 1),
+        "convert_bare_sdf_peak_mb": round(bare_peak / 1e6, 1),
+        "convert_usdc_mb": round(runs["library"][0]["file_bytes"] / 1e6, 1),
+        "convert_sdf_time_ratio": round(library_seconds / bare_seconds, 3),
+        "convert_sdf_memory_ratio": round(library_peak / bare_peak, 3),
+    }
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--lights", type=int, default=None)
@@ -244,29 +275,8 @@ def main(argv=None) -> int:
     if args.worker:
         print(json.dumps(worker(args.worker, count, args.out)))
         return 0
-    sys.path.insert(0, str(REPO))
-    with tempfile.TemporaryDirectory(prefix="usd_bench_") as tmp:
-        folder = Path(tmp)
-        check_same_scene(folder)
-        runs = {"library": [], "bare": []}
-        for _ in range(max(1, args.repeat)):
-            for side in ("library", "bare"):
-                out = folder / f"{side}.usdc"
-                runs[side].append(_run_worker(side, count, out))
-                out.unlink()
-    library = {"seconds": min(r["seconds"] for r in runs["library"]),
-               "peak_bytes": min(r["peak_bytes"] for r in runs["library"]),
-               "file_bytes": runs["library"][0]["file_bytes"]}
-    bare = {"seconds": min(r["seconds"] for r in runs["bare"]),
-            "peak_bytes": min(r["peak_bytes"] for r in runs["bare"])}
-    print(f"convert_lights: {count}")
-    print(f"convert_library_seconds: {library['seconds']:.3f}")
-    print(f"convert_bare_sdf_seconds: {bare['seconds']:.3f}")
-    print(f"convert_library_peak_mb: {library['peak_bytes'] / 1e6:.1f}")
-    print(f"convert_bare_sdf_peak_mb: {bare['peak_bytes'] / 1e6:.1f}")
-    print(f"convert_usdc_mb: {library['file_bytes'] / 1e6:.1f}")
-    print(f"convert_sdf_time_ratio: {library['seconds'] / bare['seconds']:.3f}")
-    print(f"convert_sdf_memory_ratio: {library['peak_bytes'] / bare['peak_bytes']:.3f}")
+    for name, value in measure(count, args.repeat).items():
+        print(f"{name}: {value}")
     return 0
 
 

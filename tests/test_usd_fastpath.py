@@ -10,12 +10,13 @@ from test_usd_helpers import (GEOCENTRIC, LSR, assert_valid, omni_light, seed_ex
                               varied_lights, write_with_usd_api)
 
 
-def _both_ways(groups, samples=None):
+def _both_ways(groups, samples=None, ies_assets=None):
     fast = Sdf.Layer.CreateAnonymous(".usda")
     lookup = (lambda gi, li, light: samples.get((gi, li))) if samples else None
     author_layer(fast, groups, srf=groups[0].srf if groups else None, sources=["a.json", "b.xml"], version="9.9",
-                 samples=lookup)
-    stage = write_with_usd_api(groups, sources=["a.json", "b.xml"], version="9.9", samples=samples)
+                 samples=lookup, ies_assets=ies_assets)
+    stage = write_with_usd_api(groups, sources=["a.json", "b.xml"], version="9.9", samples=samples,
+                               ies_assets=ies_assets)
     return fast, stage
 
 
@@ -39,8 +40,10 @@ def _spec_dump(layer: Sdf.Layer) -> dict:
 def test_local_scene_equals_usd_api():
     lights = [seed_example_1(id="a"), seed_example_2(id="b", position=(5.0, -2.0, 1.5)), omni_light()] + \
         varied_lights(40)
-    fast, stage = _both_ways([LightGroup("pyramid-example-1", LSR, lights), LightGroup("second", LSR, lights[:3])])
+    fast, stage = _both_ways([LightGroup("pyramid-example-1", LSR, lights), LightGroup("second", LSR, lights[:3])],
+                             ies_assets={(0, 0): "./scene_ies/lobe_a.ies", (1, 1): "./scene_ies/lobe_b.ies"})
     reference = stage.GetRootLayer()
+    assert fast.ExportToString().count("inputs:shaping:ies:file = @./scene_ies/lobe_") == 2
     assert fast.ExportToString() == reference.ExportToString()
     assert _spec_dump(fast) == _spec_dump(reference)
     assert fast.customLayerData == reference.customLayerData

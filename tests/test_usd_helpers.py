@@ -115,7 +115,7 @@ def run_with_plugin(code: str, *args: str) -> subprocess.CompletedProcess:
 
 # -- the Usd-API reference writer -----------------------------------------------------------------------------------
 
-def write_with_usd_api(groups: list[LightGroup], *, sources, version, samples=None) -> Usd.Stage:
+def write_with_usd_api(groups: list[LightGroup], *, sources, version, samples=None, ies_assets=None) -> Usd.Stage:
     """The stage that :func:`write_stage` writes, authored instead through the Usd API and schema classes.
 
     Names and computed values (quaternion, cone, origin) come from the same helpers as the writer's; what this checks
@@ -176,6 +176,8 @@ def write_with_usd_api(groups: list[LightGroup], *, sources, version, samples=No
                                                                                 lobe.vertical_width))
                 shaping.CreateShapingConeSoftnessAttr(placement.cone_softness(
                     light.use_full_intensity, light.minimum_colour_intensity, light.primary.full_intensity))
+                if ies_assets and (group_index, light_index) in ies_assets:
+                    shaping.CreateShapingIesFileAttr(Sdf.AssetPath(ies_assets[(group_index, light_index)]))
                 put("sedris:lobe:horizontalWidth", custom.Double, lobe.horizontal_width)
                 put("sedris:lobe:verticalWidth", custom.Double, lobe.vertical_width)
                 put("sedris:lobe:lightDirection", custom.Vector3d, Gf.Vec3d(*lobe.light_direction))

@@ -11,12 +11,13 @@ import pytest
 
 from sedris_light.lights import Light, LightColour
 from sedris_light.usd import LightGroup, UsdImportError, read_stage, read_stage_groups, write_stage
-from test_usd_helpers import GEOCENTRIC, LSR, omni_light, seed_example_1, seed_example_2, varied_lights
+from test_usd_helpers import GEOCENTRIC, LSR, assert_valid, omni_light, seed_example_1, seed_example_2, varied_lights
 
 
 def _round_trip(tmp_path, groups, name="scene.usdc") -> dict:
     path = tmp_path / name
     write_stage(groups, path, sources=["in.json"], version="test")
+    assert_valid(path)
     return read_stage(path)
 
 
@@ -146,6 +147,7 @@ def test_several_groups_become_one_transmittal_or_one_each(tmp_path):
     write_stage([LightGroup("left", LSR, [seed_example_1(id="L")]),
                  LightGroup("right", LSR, [seed_example_2(id="L"), omni_light()])], path, sources=["a", "b"],
                 version="test")
+    assert_valid(path)
     merged = read_stage(path)
     assert merged["name"] == "left+right"
     assert [o.get("id") for o in merged["objects"]] == ["L", "L#2", "/objects/1", "sedris_light_palette"]
@@ -179,6 +181,7 @@ def test_reading_a_rewritten_file_sees_the_new_content(tmp_path):
     write_stage([LightGroup("first", LSR, [seed_example_1()])], path, sources=[], version="test")
     assert read_stage(path)["name"] == "first"
     write_stage([LightGroup("second", LSR, [seed_example_2()])], path, sources=[], version="test")
+    assert_valid(path)
     assert read_stage(path)["name"] == "second"
 
 
