@@ -110,3 +110,42 @@ def test_one_model_alive_at_a_time(monkeypatch):
     assert all(f.ok for f in report.files)
     assert len(alive) == len(items)
     assert most == 0, f"{most} models were still alive when the next file started"
+
+
+def test_progress_only_on_a_terminal(tmp_path):
+    import os
+    import pty
+    import subprocess
+    import sys
+    for i in range(25):
+        shutil.copy(SAMPLES / "pyramid-example-1.json", tmp_path / f"{i:02d}.json")
+    piped = run_cli("validate", "--jobs", "1", tmp_path)
+    assert piped.returncode == 0
+    assert piped.stderr.strip() == "25 valid"
+    controller, terminal = pty.openpty()
+    try:
+        result = subprocess.run([sys.executable, "-m", "sedris_light_cli.main", "validate", "--jobs", "1",
+                                 str(tmp_path)], stdout=subprocess.PIPE, stderr=terminal, timeout=120)
+        os.close(terminal)
+        shown = b""
+        while True:
+            try:
+                chunk = os.read(controller, 65536)
+            except OSError:
+                break
+            if not chunk:
+                break
+            shown += chunk
+    finally:
+        os.close(controller)
+    assert result.returncode == 0
+    assert b"validating" in shown and b"25 valid" in shown
+
+
+def test_batch_reports_match_the_report_schema(mixed_folder):
+    import jsonschema
+    import sedris_light_schemas
+    schema = json.loads(sedris_light_schemas.text("report.schema.json"))
+    for args in ([], ["--strict"], ["--max-issues", "1"], ["--only", "field-range"], ["--ignore", "class-unknown"]):
+        result = run_cli("validate", "--format", "json", *args, mixed_folder)
+        jsonschema.validate(json.loads(result.stdout), schema)
