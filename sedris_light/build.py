@@ -329,8 +329,9 @@ class _Builder:
                 code, where, message = "field-unknown", f"{pointer}/fields/{_escape(name)}", \
                     f"{cls} has no field {name!r}"
             else:
+                overflow = kind == "float_type" and type(error.get("input")) is int  # an integer past float's range
                 code = ("field-enum" if kind == "literal_error" else
-                        "field-range" if kind in _RANGE_ERRORS else "field-type")
+                        "field-range" if kind in _RANGE_ERRORS or overflow else "field-type")
                 where = f"{pointer}/fields/{_escape(name)}"
                 message = f"{name}: {error['msg']} (got {_short(error.get('input'))})"
             if (code, where) not in seen:
@@ -352,7 +353,7 @@ class _Builder:
                 elif isinstance(target.node, ColourTableGroup) and pending.index is not None:
                     size = target.node.fields.table_size
                     if pending.index > size:
-                        self.add("colour-index-range", f"index {pending.index} is beyond table_size {size} of "
+                        self.add("colour-index-range", f"index {_short(pending.index)} is beyond table_size {size} of "
                                  f"{_short(ref)}", f"{pending.pointer}/fields/index")
 
 
