@@ -230,8 +230,24 @@ def _components(light: Light, xs, ys, zs):
     fz = dx * high[6] + dy * high[7] + dz * high[8] + 0.0
     near = _near_pole(fx, fy, fz)
     if near.any():
-        fx[near], fy[near], fz[near] = _accurate_components(xs[near], ys[near], zs[near], lx, ly, lz, high, low)
+        fx[near], fy[near], fz[near] = _accurate_components(xs[near], ys[near], zs[near], lx, ly, lz, high + low, 0, 9)
     return fx, fy, fz
+
+
+def plane_angles(light: Light, x, y=None, z=None) -> tuple[np.ndarray, np.ndarray]:
+    """Plane angles h = atan2(x, z), v = atan2(y, z) of observer positions, radians in [-pi, pi].
+
+    NaN for an omnidirectional light, which has no frame (SPEC 4: its h and v are null). Raises
+    :class:`EvaluationError` for an observer at the light's position.
+    """
+    xs, ys, zs = _as_xyz(x, y, z)
+    bad = _first_at_light(light, xs, ys, zs)
+    if bad >= 0:
+        _raise_at_light(light, bad)
+    if light.lobe is None:
+        return np.full(xs.shape, np.nan), np.full(xs.shape, np.nan)
+    fx, fy, fz = frame_components(light, xs, ys, zs)
+    return np.arctan2(fx, fz), np.arctan2(fy, fz)
 
 
 # ------------------------------------------------------------------------ accurate components near the poles
@@ -285,31 +301,22 @@ def _accurate_dot(wx, ex, wy, ey, wz, ez, hx, lx, hy, ly, hz, lz):
 
 
 @_kernel
-def _accurate_components(px, py, pz, lx, ly, lz, high, low):
-    """x, y, z of P - L on the exact frame (high + low), each to about an ulp of itself; -0.0 made +0.0."""
+def _accurate_components(px, py, pz, lx, ly, lz, frame, high_at, low_at):
+    """x, y, z of P - L on the exact frame, each to about an ulp of itself; -0.0 made +0.0.
+
+    ``frame[high_at:high_at + 9]`` holds r, u, f rounded and ``frame[low_at:low_at + 9]`` their rounding errors.
+    """
     wx, ex = _two_sum(px, -lx)
     wy, ey = _two_sum(py, -ly)
     wz, ez = _two_sum(pz, -lz)
-    x = _accurate_dot(wx, ex, wy, ey, wz, ez, high[0], low[0], high[1], low[1], high[2], low[2])
-    y = _accurate_dot(wx, ex, wy, ey, wz, ez, high[3], low[3], high[4], low[4], high[5], low[5])
-    z = _accurate_dot(wx, ex, wy, ey, wz, ez, high[6], low[6], high[7], low[7], high[8], low[8])
+    h, lo = high_at, low_at
+    x = _accurate_dot(wx, ex, wy, ey, wz, ez, frame[h], frame[lo], frame[h + 1], frame[lo + 1], frame[h + 2],
+                      frame[lo + 2])
+    y = _accurate_dot(wx, ex, wy, ey, wz, ez, frame[h + 3], frame[lo + 3], frame[h + 4], frame[lo + 4], frame[h + 5],
+                      frame[lo + 5])
+    z = _accurate_dot(wx, ex, wy, ey, wz, ez, frame[h + 6], frame[lo + 6], frame[h + 7], frame[lo + 7], frame[h + 8],
+                      frame[lo + 8])
     return x + 0.0, y + 0.0, z + 0.0
-
-
-def plane_angles(light: Light, x, y=None, z=None) -> tuple[np.ndarray, np.ndarray]:
-    """Plane angles h = atan2(x, z), v = atan2(y, z) of observer positions, radians in [-pi, pi].
-
-    NaN for an omnidirectional light, which has no frame (SPEC 4: its h and v are null). Raises
-    :class:`EvaluationError` for an observer at the light's position.
-    """
-    xs, ys, zs = _as_xyz(x, y, z)
-    bad = _first_at_light(light, xs, ys, zs)
-    if bad >= 0:
-        _raise_at_light(light, bad)
-    if light.lobe is None:
-        return np.full(xs.shape, np.nan), np.full(xs.shape, np.nan)
-    fx, fy, fz = frame_components(light, xs, ys, zs)
-    return np.arctan2(fx, fz), np.arctan2(fy, fz)
 
 
 # --------------------------------------------------------------------------------------- angle pairs (h, v)
@@ -457,8 +464,9 @@ def _kernel_parameters(light: Light) -> np.ndarray:
 _JIT_OPTIONS = dict(cache=True, nogil=True, fastmath=False)   # fastmath off: IEEE comparisons, NaN, -0.0, no FMA
 _PARALLEL = {"_evaluate_parallel"}
 # Small helpers inlined at numba's level: a call that passes arrays costs more than the helper's work.
-_INLINED = {"_axis_inside", "_atan_estimate", "_max_ratio", "_falloff_sample", "_near_pole", "_two_sum",
-            "_two_product", "_accurate_dot", "_accurate_components"}
+_INLINED = {"_axis_inside", "_atan_estimate", "_max_ratio", "_falloff_sample", "_write_falloff", "_near_pole",
+            "_two_sum",
+            "_two_product", "_accurate_dot"}
 _jit: dict | None = None
 prange = range                                                # numba.prange in the compiled namespace
 
@@ -584,32 +592,54 @@ def _falloff_block(px, py, pz, p, out_i, out_s):
     # Scanning the codes a byte at a time costs more than the falloff itself when few samples are inside, so scan
     # eight at a time: the codes are 0..3 and only _PENDING (3) has both low bits set.
     words = out_s[: out_s.shape[0] // 8 * 8].view(np.uint64)
+    near_pole = 0
     for w in range(words.shape[0]):
         if words[w] & (words[w] >> np.uint64(1)) & np.uint64(0x0101010101010101):
             for k in range(8 * w, 8 * w + 8):
                 if out_s[k] == _PENDING:
-                    _falloff_sample(px, py, pz, p, out_i, out_s, k)
+                    near_pole += _falloff_sample(px, py, pz, p, out_i, out_s, k)
     for k in range(words.shape[0] * 8, out_s.shape[0]):
         if out_s[k] == _PENDING:
-            _falloff_sample(px, py, pz, p, out_i, out_s, k)
+            near_pole += _falloff_sample(px, py, pz, p, out_i, out_s, k)
+    if near_pole:
+        _falloff_near_poles(px, py, pz, p, out_i, out_s)
 
 
 @_kernel
 def _falloff_sample(px, py, pz, p, out_i, out_s, k):
+    """The falloff for sample k; returns True, leaving it _PENDING, when it lies near a pole of the angles."""
     dx = px[k] - p[_P_LX]
     dy = py[k] - p[_P_LY]
     dz = pz[k] - p[_P_LZ]
     x = dx * p[_P_R0] + dy * p[_P_R1] + dz * p[_P_R2]
     y = dx * p[_P_U0] + dy * p[_P_U1] + dz * p[_P_U2]
     z = dx * p[_P_F0] + dy * p[_P_F1] + dz * p[_P_F2] + 0.0
-    if _near_pole(x, y, z):
-        x, y, z = _accurate_components(px[k], py[k], pz[k], p[_P_LX], p[_P_LY], p[_P_LZ],
-                                       p[_P_FRAME:_P_FRAME + 9], p[_P_FRAME_LOW:_P_FRAME_LOW + 9])
+    _write_falloff(p, out_i, k, x, y, z)
+    # Decided after the falloff, not before: an early exit here made LLVM turn the falloff's selects into branches
+    # (which axis wins is random from sample to sample), a third slower.
+    redo = _near_pole(x, y, z)
+    out_s[k] = _PENDING if redo else SOURCE_PRIMARY
+    return redo
+
+
+@_kernel
+def _falloff_near_poles(px, py, pz, p, out_i, out_s):
+    # Samples near a pole (wide lobes only) get their components in double-double. Kept out of the loop above:
+    # the mere presence of this call there made every inside sample three times slower.
+    for k in range(out_s.shape[0]):
+        if out_s[k] == _PENDING:
+            x, y, z = _accurate_components(px[k], py[k], pz[k], p[_P_LX], p[_P_LY], p[_P_LZ], p, _P_FRAME,
+                                           _P_FRAME_LOW)
+            _write_falloff(p, out_i, k, x, y, z)
+            out_s[k] = SOURCE_PRIMARY
+
+
+@_kernel
+def _write_falloff(p, out_i, k, x, y, z):
     both_narrow = (p[_P_MODE_H] == _NARROW) & (p[_P_MODE_V] == _NARROW)
     m = _max_ratio(abs(x), abs(y), z, p[_P_A], p[_P_B], p[_P_MARGIN], both_narrow)
     minimum, full = p[_P_MIN], p[_P_FULL]
     out_i[k] = minimum + (1.0 - m) * (full - minimum)
-    out_s[k] = SOURCE_PRIMARY
 
 
 @_kernel
