@@ -338,7 +338,7 @@ def check_angle_pairs(h, v) -> np.ndarray:
     in_range = (ah <= _PI) & (av <= _PI)          # NaN fails both comparisons
     if not in_range.all():
         k = int(np.flatnonzero(~in_range)[0])
-        err = EvaluationError(f"angle sample {k} (counting from 0) ({h[k]!r}, {v[k]!r}) is outside [-pi, pi]")
+        err = EvaluationError(f"angle sample {k} (counting from 0) ({float(h[k])!r}, {float(v[k])!r}) is outside [-pi, pi]")
         err.sample_index = k
         raise err
     in_plane = (ah == _HALF_PI) | (av == _HALF_PI)
@@ -347,7 +347,7 @@ def check_angle_pairs(h, v) -> np.ndarray:
     ok = front | behind | in_plane
     if not ok.all():
         k = int(np.flatnonzero(~ok)[0])
-        err = EvaluationError(f"angle sample {k} (counting from 0) ({h[k]!r}, {v[k]!r}) is no direction: one angle "
+        err = EvaluationError(f"angle sample {k} (counting from 0) ({float(h[k])!r}, {float(v[k])!r}) is no direction: one angle "
                               f"is in front of the light's plane (|angle| < pi/2), the other behind it (> pi/2)")
         err.sample_index = k
         raise err

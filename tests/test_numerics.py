@@ -331,7 +331,7 @@ def test_angle_pairs_in_the_plane_are_not_behind():
 def test_angle_pairs_that_are_no_direction_are_rejected(h, v):
     with pytest.raises(EvaluationError, match="sample 2 ") as info:
         nm.angle_intensity(seed_example_1(), [0.0, 0.1, h], [0.0, 0.1, v])
-    assert info.value.sample_index == 2
+    assert info.value.sample_index == 2 and "np.float64" not in str(info.value)
     with pytest.raises(mpr.NoDirection):
         mpr.exact_angles(seed_example_1(), h, v)
 
