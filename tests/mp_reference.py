@@ -111,7 +111,7 @@ def exact_observer(light, observer) -> Exact:
         pole = min(mp.atan2(mp.sqrt(x * x + z * z), abs(y)), mp.atan2(mp.sqrt(y * y + z * z), abs(x)))
         jump = min(jump, pole)
         if light.invisible_behind:
-            jump = min(jump, mp.asin(abs(z) / distance))
+            jump = min(jump, mp.atan2(abs(z), mp.sqrt(x * x + y * y)))     # the angle to the plane z = 0
             if z < 0:
                 return Exact(0.0, NONE, float(jump), float(h), float(v))
         value, source, edge = _lobe_rules(light, abs(h), abs(v))
