@@ -465,8 +465,7 @@ _JIT_OPTIONS = dict(cache=True, nogil=True, fastmath=False)   # fastmath off: IE
 _PARALLEL = {"_evaluate_parallel"}
 # Small helpers inlined at numba's level: a call that passes arrays costs more than the helper's work.
 _INLINED = {"_axis_inside", "_atan_estimate", "_max_ratio", "_falloff_sample", "_write_falloff", "_near_pole",
-            "_two_sum",
-            "_two_product", "_accurate_dot"}
+            "_two_sum", "_two_product", "_accurate_dot"}
 _jit: dict | None = None
 prange = range                                                # numba.prange in the compiled namespace
 
@@ -697,8 +696,10 @@ def observer_intensity(light: Light, x, y=None, z=None, *, out_intensity: np.nda
     n = xs.shape[0]
     intensity = np.empty(n) if out_intensity is None else out_intensity
     source = np.empty(n, np.uint8) if out_source is None else out_source
-    if intensity.shape != (n,) or intensity.dtype != np.float64 or source.shape != (n,) or source.dtype != np.uint8:
-        raise EvaluationError("out_intensity must be float64 and out_source uint8 arrays of the observers' length")
+    if (intensity.shape != (n,) or intensity.dtype != np.float64 or source.shape != (n,) or source.dtype != np.uint8
+            or not (intensity.flags.c_contiguous and source.flags.c_contiguous)):
+        raise EvaluationError("out_intensity and out_source must be contiguous float64 and uint8 arrays of the "
+                              "observers' length")
     if chunk < 1:
         raise EvaluationError(f"chunk must be positive, not {chunk}")
     params = _kernel_parameters(light)

@@ -499,6 +499,8 @@ def test_input_forms_and_output_buffers():
         nm.observer_intensity(light, columns[0], columns[1])
     with pytest.raises(EvaluationError):
         nm.observer_intensity(light, observers, out_intensity=np.empty(3))
+    with pytest.raises(EvaluationError):
+        nm.observer_intensity(light, observers, out_source=np.empty(2000, np.uint8)[::2])
     assert nm.observer_intensity(light, np.empty((0, 3)))[0].shape == (0,)
 
 
