@@ -5,6 +5,9 @@ locate a pointer in the source) and ``write(tree) -> bytes`` (the JSON-form tree
 """
 from __future__ import annotations
 
+import bisect
+import re
+
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
@@ -61,3 +64,29 @@ def line_column(text: str, offset: int) -> Location:
     line = text.count("\n", 0, offset) + 1
     column = offset - (text.rfind("\n", 0, offset) + 1) + 1
     return line, column
+
+
+class LineIndex:
+    """:func:`line_column` for many offsets of one text.
+
+    The first few offsets are counted directly (one issue in a big file needs no index); after that the newline
+    offsets are found once and each lookup is a binary search, so a file with a million issues is located in
+    linear time rather than quadratic.
+    """
+
+    _DIRECT = 16
+
+    def __init__(self, text: str):
+        self.text = text
+        self._calls = 0
+        self._newlines: list[int] | None = None
+
+    def __call__(self, offset: int) -> Location:
+        if self._newlines is None:
+            self._calls += 1
+            if self._calls <= self._DIRECT:
+                return line_column(self.text, offset)
+            self._newlines = [m.start() for m in re.finditer("\n", self.text)]
+        before = bisect.bisect_left(self._newlines, offset)  # newlines strictly before offset
+        line_start = self._newlines[before - 1] + 1 if before else 0
+        return before + 1, offset - line_start + 1

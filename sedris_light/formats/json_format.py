@@ -19,7 +19,7 @@ import re
 from typing import Any
 
 from ..issues import Issue, make_issue
-from . import Location, RawDocument, ReadFailure, line_column
+from . import LineIndex, Location, RawDocument, ReadFailure, line_column
 
 _BOM = b"\xef\xbb\xbf"
 _CONSTANT = re.compile(r"(?<![\w\"])(-?Infinity|NaN)(?![\w\"])")
@@ -59,13 +59,82 @@ def read(data: bytes) -> RawDocument:
         raise ReadFailure(make_issue("json-syntax", f"JSON does not parse: {exc.msg}", "",
                                      exc.lineno, exc.colno)) from None
     except RecursionError:
-        raise ReadFailure(make_issue("nesting-too-deep", "JSON nested too deeply to read", "")) from None
-    except ValueError as exc:  # e.g. an integer literal with more digits than Python converts
-        raise ReadFailure(make_issue("json-syntax", f"JSON does not parse: {exc}", "")) from None
+        from ..build import MAX_DEPTH
+        depth, offset = _nesting(text, 2 * MAX_DEPTH + 1)
+        line, column = line_column(text, offset) if offset is not None else (None, None)
+        raise ReadFailure(make_issue("nesting-too-deep", f"JSON nested {depth} levels deep, too deeply to read "
+                                     f"(transmittal objects nest at most {MAX_DEPTH} levels)",
+                                     "", line, column)) from None
+    except ValueError as exc:  # an integer literal with more digits than Python converts
+        match = _LONG_INTEGER.search(text)
+        line, column = line_column(text, match.start()) if match else (None, None)
+        raise ReadFailure(make_issue("json-syntax", f"JSON does not parse: {exc}", "", line, column)) from None
 
     locator = _LazyLocator(text)
-    return RawDocument(tree=tree, encoding="json", locate=locator.locate,
+    issues = _bad_characters(tree) if _ESCAPE_OF_CONCERN.search(text) else []
+    return RawDocument(tree=tree, encoding="json", locate=locator.locate, issues=issues,
                        verify=lambda members_seen: _verify_keys(text, members_seen, locator))
+
+
+# ------------------------------------------------------------------------------------------------- limits
+
+_LONG_INTEGER = re.compile(r"[0-9]{4000,}")
+# A string or a bracket, for measuring nesting only after the parser gave up (strings may hold brackets).
+_TOKEN = re.compile(r'"[^"\\]*(?:\\.[^"\\]*)*"|[\[\]{}]')
+
+
+def _nesting(text: str, limit: int) -> tuple[int, int | None]:
+    """The deepest nesting of the text, and the offset of the first bracket that opens level ``limit``.
+
+    The location a user needs is where the nesting went past what a transmittal can be (each object level is two
+    JSON levels, the object and its components list), not the deepest point, which may be megabytes later.
+    """
+    depth = deepest = 0
+    first = None
+    for match in _TOKEN.finditer(text):
+        token = match.group()
+        if token in "[{":
+            depth += 1
+            if depth > deepest:
+                deepest = depth
+                if depth == limit and first is None:
+                    first = match.start()
+        elif token in "]}":
+            depth -= 1
+    return deepest, first
+
+
+# JSON text can carry, as escapes, characters that no XML 1.0 document can hold and that USD cannot store (it
+# truncates a string at NUL and cannot encode a lone surrogate at all): C0 controls other than tab, line feed
+# and carriage return, unpaired surrogates, U+FFFE and U+FFFF. Raw control characters are already refused by the
+# parser, so only escapes need looking for, and only a file that has one is walked.
+_ESCAPE_OF_CONCERN = re.compile(r"\\u(?:00[01]|[dD][89a-fA-F]|[fF]{3}[eEfF])")
+_BAD_CHARACTER = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\ud800-\udfff\ufffe\uffff]")
+
+
+def _bad_characters(tree: Any) -> list[Issue]:
+    issues: list[Issue] = []
+
+    def check(text: str, pointer: str) -> None:
+        match = _BAD_CHARACTER.search(text)
+        if match:
+            issues.append(make_issue("character-invalid", f"the string holds U+{ord(match.group()):04X}, a "
+                                     "character that XML cannot hold and USD cannot store", pointer))
+
+    stack = [(tree, "")]
+    while stack:
+        node, pointer = stack.pop()
+        if isinstance(node, dict):
+            for key, child in node.items():
+                child_pointer = f"{pointer}/{_escape(key)}"
+                check(key, child_pointer)
+                stack.append((child, child_pointer))
+        elif isinstance(node, list):
+            stack.extend((child, f"{pointer}/{i}") for i, child in enumerate(node))
+        elif isinstance(node, str):
+            check(node, pointer)
+    issues.sort(key=lambda issue: issue.pointer)
+    return issues
 
 
 def write(tree: Any) -> bytes:
@@ -76,12 +145,12 @@ def write(tree: Any) -> bytes:
 # --------------------------------------------------------------------------------------------- positions
 
 class _PositionedDict(dict):
-    """A dict that remembers where it starts and where each of its keys is, and the keys seen twice."""
-    __slots__ = ("start", "key_offsets", "duplicates")
+    """A dict that remembers where it starts and ends, where each of its keys is, and the keys seen twice."""
+    __slots__ = ("start", "end", "key_offsets", "duplicates")
 
 
 class _PositionedList(list):
-    __slots__ = ("start", "item_offsets")
+    __slots__ = ("start", "end", "item_offsets")
 
 
 def _positioned_parse(text: str) -> Any:
@@ -99,6 +168,7 @@ def _positioned_parse(text: str) -> Any:
             pending_keys.pop()
         result = _PositionedDict()
         result.start = end - 1
+        result.end = end_out
         result.key_offsets = {}
         result.duplicates = []
         # Key offsets: each key's quote, found in order from the object's start (keys appear in order).
@@ -119,6 +189,7 @@ def _positioned_parse(text: str) -> Any:
         items, end_out = json.decoder.JSONArray(s_and_end, scan_once)
         result = _PositionedList(items)
         result.start = end - 1
+        result.end = end_out
         result.item_offsets = [getattr(item, "start", None) for item in items]
         return result, end_out
 
@@ -139,23 +210,8 @@ def _find_key(text: str, key: str, start: int) -> int:
 
 def _after_value(value: Any, cursor: int) -> int:
     # Skip past a nested container so that the next key search does not match a key inside it.
-    start = getattr(value, "start", None)
-    if start is None:
-        return cursor
-    return max(cursor, _end_of(value))
-
-
-def _end_of(value: Any) -> int:
-    """The largest offset recorded inside a positioned container (a lower bound of its end)."""
-    best = getattr(value, "start", 0)
-    if isinstance(value, dict):
-        for key, child in value.items():
-            best = max(best, value.key_offsets.get(key, best), _end_of(child) if hasattr(child, "start") else 0)
-    elif isinstance(value, list):
-        for child in value:
-            if hasattr(child, "start"):
-                best = max(best, _end_of(child))
-    return best
+    end = getattr(value, "end", None)
+    return cursor if end is None else max(cursor, end)
 
 
 class _LazyLocator:
@@ -163,6 +219,7 @@ class _LazyLocator:
 
     def __init__(self, text: str):
         self.text = text
+        self.line_column = LineIndex(text)
         self._tree: Any = None
 
     def tree(self) -> Any:
@@ -191,7 +248,7 @@ class _LazyLocator:
                     offset = item_offset
             else:
                 break
-        return line_column(self.text, offset) if offset is not None else (None, None)
+        return self.line_column(offset) if offset is not None else (None, None)
 
 
 def _tokens(pointer: str) -> list[str]:
@@ -211,17 +268,17 @@ def _verify_keys(text: str, members_seen: int, locator: _LazyLocator) -> list[Is
     except (ValueError, RecursionError):
         return []
     issues: list[Issue] = []
-    _collect_duplicates(tree, "", text, issues)
+    _collect_duplicates(tree, "", locator.line_column, issues)
     return issues
 
 
-def _collect_duplicates(node: Any, pointer: str, text: str, issues: list[Issue]) -> None:
+def _collect_duplicates(node: Any, pointer: str, line_column: LineIndex, issues: list[Issue]) -> None:
     stack = [(node, pointer)]
     while stack:
         node, pointer = stack.pop()
         if isinstance(node, dict):
             for key, offset in getattr(node, "duplicates", ()):
-                line, column = line_column(text, offset)
+                line, column = line_column(offset)
                 issues.append(make_issue("json-duplicate-key", f"key {key!r} appears more than once in this object",
                                          f"{pointer}/{_escape(key)}", line, column))
             stack.extend((child, f"{pointer}/{_escape(key)}") for key, child in node.items())

@@ -25,6 +25,12 @@ _INTEGER = re.compile(r"[+-]?[0-9]+\Z")
 _BOOLEANS = {"SE_TRUE": True, "SE_FALSE": False, "true": True, "false": False}
 _RESERVED = ("id", "associations")
 _DECLARATION = re.compile(rb"<!\s*(DOCTYPE|ENTITY)", re.IGNORECASE)
+_ENCODING = re.compile(rb"<\?xml\s[^>]*?encoding\s*=\s*[\"']([^\"']*)[\"']")
+# Names that read UTF-8 bytes as UTF-8 (ASCII is a subset: a non-ASCII byte under it fails to parse).
+_UTF8_NAMES = frozenset(("utf-8", "utf8", "us-ascii", "ascii"))
+# libxml2's resource limits without XML_PARSE_HUGE (which would lift the depth limit too): its messages name
+# the C option, which a user cannot set; the issue says what was too big instead.
+_LIMIT_MESSAGES = ("resource limit exceeded", "too big", "too long", "huge")
 _FIRST_ELEMENT = re.compile(rb"<[A-Za-z_:\x80-\xff]")
 
 _PARSER_OPTIONS = dict(resolve_entities=False, no_network=True, load_dtd=False, dtd_validation=False,
@@ -47,19 +53,35 @@ def parse(data: bytes) -> etree._Element:
         line = data.count(b"\n", 0, match.start()) + 1
         raise ReadFailure(make_issue("xml-doctype", "XML with a DOCTYPE or an entity declaration is refused "
                                      "(never expanded or fetched)", "", line, None))
+    declared = _ENCODING.match(data)
+    if declared and declared.group(1).decode("ascii", "replace").lower() not in _UTF8_NAMES:
+        name = declared.group(1).decode("ascii", "replace")
+        raise ReadFailure(make_issue("encoding-invalid", f"the XML declaration says encoding={name!r}; "
+                                     "sedris-light files are UTF-8", "", 1, declared.start(1) + 1))
     try:
         root = etree.fromstring(data, _parser())
     except etree.XMLSyntaxError as exc:
-        line, column = (exc.position if exc.position else (None, None))
-        message = str(exc.msg if hasattr(exc, "msg") else exc)
-        code = "nesting-too-deep" if "depth" in message.lower() else "xml-syntax"
-        if "entity" in message.lower():
-            code = "xml-doctype"
-        raise ReadFailure(make_issue(code, f"XML does not parse: {message}", "", line, column or None)) from None
+        raise ReadFailure(_syntax_issue(exc)) from None
     docinfo = root.getroottree().docinfo
     if docinfo.doctype or docinfo.internalDTD is not None or docinfo.externalDTD is not None:
         raise ReadFailure(make_issue("xml-doctype", "XML with a DOCTYPE is refused", "", 1, None))
     return root
+
+
+def _syntax_issue(exc: etree.XMLSyntaxError) -> Issue:
+    line, column = (exc.position if exc.position else (None, None))
+    message = str(exc.msg if hasattr(exc, "msg") else exc)
+    message = re.sub(r"\s*, line \d+, column \d+\s*\Z", "", message.strip()).strip()  # said by line and column
+    lower = message.lower()
+    if "depth" in lower:
+        from ..build import MAX_DEPTH
+        return make_issue("nesting-too-deep", "XML elements nested deeper than the XML reader's limit of 256 "
+                          f"levels (transmittal objects nest at most {MAX_DEPTH})", "", line, column or None)
+    if any(phrase in lower for phrase in _LIMIT_MESSAGES):
+        return make_issue("limit-exceeded", "an attribute value, name, text or comment over 10,000,000 bytes, the "
+                          "XML reader's limit", "", line, column or None)
+    code = "xml-doctype" if "entity" in lower else "xml-syntax"
+    return make_issue(code, f"XML does not parse: {message}", "", line, column or None)
 
 
 def read(data: bytes) -> RawDocument:
@@ -69,12 +91,12 @@ def read(data: bytes) -> RawDocument:
         raise ReadFailure(make_issue("root-invalid", f"the root element is <{_tag_name(root)}>, not <Transmittal>",
                                      "", root.sourceline, None))
     tree: dict[str, Any] = {}
-    for name, value in root.items():
+    for name, value in _attributes(root):
         tree[name] = value
     _check_text(root, "", issues)
     tree["objects"] = [_element_to_object(child, f"/objects/{i}", issues, 1)
                        for i, child in enumerate(_children(root))]
-    return RawDocument(tree=tree, encoding="xml", locate=lambda pointer: _locate(root, pointer), issues=issues)
+    return RawDocument(tree=tree, encoding="xml", locate=_Locator(root), issues=issues)
 
 
 _MAX_DEPTH = 200
@@ -91,7 +113,7 @@ def _element_to_object(element: etree._Element, pointer: str, issues: list[Issue
     obj: dict[str, Any] = {"class": name}
     kinds = field_kinds(name)
     fields: dict[str, Any] = {}
-    for key, value in element.items():
+    for key, value in _attributes(element):
         if key == "id":
             obj["id"] = value
         elif key == "associations":
@@ -107,6 +129,22 @@ def _element_to_object(element: etree._Element, pointer: str, issues: list[Issue
     if element.text and element.text.strip() or any(c.tail and c.tail.strip() for c in children):
         _check_text(element, pointer, issues)
     return obj
+
+
+_MANY_ATTRIBUTES = 64
+_ALL_ATTRIBUTE_VALUES = etree.XPath("@*")
+
+
+def _attributes(element: etree._Element) -> list[tuple[str, str]]:
+    """The (name, value) pairs of an element, in document order, in time linear in their number.
+
+    lxml's ``items()`` looks each value up by name along the attribute list, quadratic in the count: 40,000
+    attributes on one element take over ten seconds. An XPath ``@*`` walks the list once (but costs more per call,
+    so it is used only for elements with many attributes, which no transmittal has).
+    """
+    if len(element.attrib) <= _MANY_ATTRIBUTES:
+        return element.items()
+    return list(zip(element.keys(), (str(v) for v in _ALL_ATTRIBUTE_VALUES(element))))
 
 
 def _children(element: etree._Element) -> list[etree._Element]:
@@ -182,22 +220,36 @@ def _kind(annotation: Any) -> str:
 
 # ------------------------------------------------------------------------------------------------ locate
 
-def _locate(root: etree._Element, pointer: str) -> tuple[int | None, int | None]:
-    element = root
-    tokens = pointer.split("/")[1:] if pointer else []
-    i = 0
-    while i < len(tokens):
-        token = tokens[i]
-        if token in ("objects", "components") and i + 1 < len(tokens) and tokens[i + 1].isdigit():
-            children = _children(element)
-            index = int(tokens[i + 1])
-            if index >= len(children):
-                break
-            element = children[index]
-            i += 2
-            continue
-        break  # fields/…, associations/…, id, class: all on this element
-    return element.sourceline, None
+class _Locator:
+    """Maps pointers to source lines; the children of each element walked are listed once, so that many issues
+    under one wide element (a million top-level objects) take linear time, not quadratic."""
+
+    def __init__(self, root: etree._Element):
+        self.root = root
+        self._children: dict[etree._Element, list[etree._Element]] = {}
+
+    def children(self, element: etree._Element) -> list[etree._Element]:
+        found = self._children.get(element)
+        if found is None:
+            found = self._children[element] = _children(element)
+        return found
+
+    def __call__(self, pointer: str) -> tuple[int | None, int | None]:
+        element = self.root
+        tokens = pointer.split("/")[1:] if pointer else []
+        i = 0
+        while i < len(tokens):
+            token = tokens[i]
+            if token in ("objects", "components") and i + 1 < len(tokens) and tokens[i + 1].isdigit():
+                children = self.children(element)
+                index = int(tokens[i + 1])
+                if index >= len(children):
+                    break
+                element = children[index]
+                i += 2
+                continue
+            break  # fields/…, associations/…, id, class: all on this element
+        return element.sourceline, None
 
 
 # ------------------------------------------------------------------------------------------------- write
