@@ -57,14 +57,40 @@ def read_input(path: str | os.PathLike, max_bytes: int = DEFAULT_MAX_BYTES) -> b
                                      f"{max_bytes} bytes (raise it with --max-bytes)", ""))
     try:
         with open(path, "rb") as fh:
-            data = fh.read(max_bytes + 1)  # a FIFO or device has no size to check up front
+            data = _read_limited(fh, st.st_size + 1 if stat.S_ISREG(st.st_mode) else _CHUNK, max_bytes)
     except OSError as exc:
         raise ReadFailure(make_issue("file-unreadable", f"cannot read {name}: {exc.strerror}", "")) from None
-    if len(data) > max_bytes:
+    if data is None:
         raise ReadFailure(make_issue("file-too-large", f"{name} is over the limit of {max_bytes} bytes", ""))
     if not data.strip(b" \t\r\n\xef\xbb\xbf"):
         raise ReadFailure(make_issue("file-empty", f"{name} is empty", ""))
     return data
+
+
+_CHUNK = 1 << 20
+
+
+def _read_limited(fh, first: int, max_bytes: int) -> bytes | None:
+    """The whole content, or None as soon as it passes ``max_bytes``.
+
+    Never ``read(max_bytes + 1)`` in one call: Python allocates the whole buffer up front, so every input would
+    reserve a gibibyte of address space (a MemoryError under ``ulimit -v`` or strict overcommit, even for a 1 kB
+    file). A regular file is read in one call of its size (plus one byte, to see it grew since it was measured);
+    a FIFO or device, which has no size to check up front, in chunks.
+    """
+    chunks: list[bytes] = []
+    total = 0
+    want = first
+    while True:
+        chunk = fh.read(min(want, max_bytes + 1 - total))
+        if not chunk:
+            break
+        total += len(chunk)
+        if total > max_bytes:
+            return None
+        chunks.append(chunk)
+        want = _CHUNK
+    return chunks[0] if len(chunks) == 1 else b"".join(chunks)
 
 
 def check_bytes(data: bytes, name: str = "<input>", encoding: str | None = None) -> Loaded:

@@ -24,6 +24,8 @@ from .model import (FIELDS_BY_CLASS, FORMAT, LIGHT_MAPPINGS, NODE_BY_CLASS, SRFS
 
 #: Deepest object nesting accepted (real transmittals nest about ten levels; DRM aggregates add a few).
 MAX_DEPTH = 64
+#: Longest id or transmittal name accepted: they become prim names and appear in every message about them.
+MAX_NAME_LENGTH = 4096
 _OBJECT_MEMBERS = frozenset(("class", "id", "fields", "components", "associations"))
 _TRANSMITTAL_MEMBERS = frozenset(("format", "name", "srf", "objects"))
 _UNIT_TOLERANCE = 1e-4
@@ -121,7 +123,7 @@ class _Builder:
         self.members += len(tree)
         for key in tree:
             if key not in _TRANSMITTAL_MEMBERS:
-                self.add("transmittal-invalid", f"unknown member {key!r} (a transmittal has format, name, srf, "
+                self.add("transmittal-invalid", f"unknown member {_short(key)} (a transmittal has format, name, srf, "
                          "objects)", f"/{_escape(key)}")
         fmt = tree.get("format")
         if fmt != FORMAT:
@@ -136,6 +138,9 @@ class _Builder:
         name = tree.get("name", "")
         if type(name) is not str:
             self.add("transmittal-invalid", f"name must be a string, not a JSON {_json_type(name)}", "/name")
+        elif len(name) > MAX_NAME_LENGTH:
+            self.add("limit-exceeded", f"name is {len(name)} characters long, over the limit of {MAX_NAME_LENGTH}",
+                     "/name")
         objects = tree.get("objects", [])
         if type(objects) is not list:
             self.add("transmittal-invalid", f"objects must be a list, not a JSON {_json_type(objects)}", "/objects")
@@ -219,6 +224,10 @@ class _Builder:
             return True
         if type(ident) is not str or not ident:
             self.add("object-invalid", "id must be a non-empty string", f"{pointer}/id")
+            return False
+        if len(ident) > MAX_NAME_LENGTH:
+            self.add("limit-exceeded", f"id is {len(ident)} characters long, over the limit of {MAX_NAME_LENGTH}",
+                     f"{pointer}/id")
             return False
         first = self.ids.get(ident)
         if first is not None:
@@ -327,7 +336,7 @@ class _Builder:
                           "SE_COLRMOD_RGB, SE_COLRMOD_CMY, SE_COLRMOD_HSV"
             elif kind == "extra_forbidden":
                 code, where, message = "field-unknown", f"{pointer}/fields/{_escape(name)}", \
-                    f"{cls} has no field {name!r}"
+                    f"{cls} has no field {_short(name)}"
             else:
                 overflow = kind == "float_type" and type(error.get("input")) is int  # an integer past float's range
                 code = ("field-enum" if kind == "literal_error" else

@@ -40,6 +40,8 @@ CODES: dict[str, Code] = _codes(
     ("xml-doctype", "error", "file", "The XML has a DOCTYPE or an entity declaration; such files are refused, never expanded or fetched."),
     ("xml-content", "error", "file", "The XML holds something the encoding does not use (text between elements, a namespace, a processing instruction)."),
     ("nesting-too-deep", "error", "file", "Objects are nested deeper than the reader accepts."),
+    ("character-invalid", "error", "file", "A JSON string holds, as an escape, a character that XML cannot hold and USD cannot store (NUL and the other control characters but tab, line feed and carriage return; an unpaired surrogate; U+FFFE, U+FFFF)."),
+    ("limit-exceeded", "error", "file", "A part of the input beyond the reader's limits: an id or name longer than 4,096 characters; an XML attribute value, text or comment over 10,000,000 bytes (libxml2's limit)."),
     # -- the transmittal
     ("root-invalid", "error", "transmittal", "The document is not a transmittal (the JSON root is not an object, the XML root is not `<Transmittal>`)."),
     ("format-invalid", "error", "transmittal", "`format` is missing or is not `sedris-light/1`."),

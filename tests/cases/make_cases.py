@@ -193,6 +193,8 @@ INVALID = {
     "component-not-object": (lambda t: components(t, P).append(5), [("object-invalid", P + "/components/4")], ("json",)),
     "object-member-unknown": (set_member(P, "colour", "red"), [("object-invalid", P + "/colour")], ("json",)),
     "candela-string": (setf(LRP, "candela_value", "100"), [("field-type", LRP + "/fields/candela_value")], ("json",)),
+    "id-nul": (set_member(P, "id", "L\x00"), [("character-invalid", P + "/id")], ("json",)),
+    "id-too-long": (set_member(P, "id", "L" * 4097), [("limit-exceeded", P + "/id")]),
     "root-not-object": (None, [("root-invalid", "")], ("json", "xml")),
     "invalid-utf8": (None, [("encoding-invalid", "")], ("json", "xml")),
     "doctype": (None, [("xml-doctype", "")], ("xml",)),
