@@ -102,7 +102,9 @@ def write_stage(groups: Iterable[GroupLike], target: str | os.PathLike, *, sourc
     ``sources``: the input file names for ``customLayerData``; ``version``: the tool's version string.
     ``samples``: see :data:`SamplesSource`; lights without samples get no ``sedris:samples:*`` attributes.
     ``ies_tolerance``: when given, write one IES profile per distinct lobe (:mod:`sedris_light.usd.ies`) into
-    ``ies_folder`` (default ``<target stem>_ies`` beside the target) and reference it from the lights.
+    ``ies_folder`` (default ``<target stem>_ies`` beside the target) and reference it from the lights. The
+    profiles are written first, each atomically, so the stage never references a missing file; a failure after
+    them leaves them in place (they are outputs, not temporary files).
     ``scale_intensity_by_candela``: ``inputs:intensity`` = full intensity x candela_value when candela_value > 0.
 
     The write is atomic: the stage goes to a temporary file beside ``target``, renamed into place at the end. Raises
@@ -142,7 +144,8 @@ def author_layer(layer: Sdf.Layer, groups: Sequence[LightGroup], *, srf: str | N
                  scale_intensity_by_candela: bool = False) -> list[str]:
     """Author the whole stage into ``layer`` (which must be empty and have no stage open on it).
 
-    ``ies_assets`` maps (group index, light index) to the asset path of the light's IES profile. Returns the groups' prim paths.
+    ``ies_assets`` maps (group index, light index) to the asset path of the light's IES profile.
+    Returns the groups' prim paths.
     """
     layer.defaultPrim = WORLD
     # upAxis and metersPerUnit are pseudo-root metadata fields, authored as UsdGeom.SetStageUpAxis would.
@@ -157,12 +160,11 @@ def author_layer(layer: Sdf.Layer, groups: Sequence[LightGroup], *, srf: str | N
     group_names = UniqueNames()
     paths = []
     for group_index, group in enumerate(groups):
-        group_spec = _author_group(world, group_names.claim(group.name), group)
+        origin = group_origin(group)
+        group_spec = _author_group(world, group_names.claim(group.name), group, origin)
         paths.append(str(group_spec.path))
-        light_samples = None
-        if samples is not None:
-            light_samples = (lambda light_index, light, gi=group_index: samples(gi, light_index, light))
-        _author_lights(group_spec, group_index, group, light_samples, ies_assets or {}, scale_intensity_by_candela)
+        _author_lights(group_spec, group_index, group, origin, samples, ies_assets or {},
+                       scale_intensity_by_candela)
     return paths
 
 
@@ -177,13 +179,13 @@ _TRANSLATE_ONLY = Vt.TokenArray([_TRANSLATE])
 _TRANSLATE_ORIENT = Vt.TokenArray([_TRANSLATE, _ORIENT])
 
 
-def _author_group(world: Sdf.PrimSpec, name: str, group: LightGroup) -> Sdf.PrimSpec:
+def _author_group(world: Sdf.PrimSpec, name: str, group: LightGroup,
+                  origin: tuple[float, float, float]) -> Sdf.PrimSpec:
     spec = Sdf.PrimSpec(world, name, Sdf.SpecifierDef, "Xform")
     spec.SetInfo("apiSchemas", Sdf.TokenListOp.Create(prependedItems=[TRANSMITTAL_API]))
     Sdf.AttributeSpec(spec, "sedris:transmittal:name", _T.String, _VARYING, True).default = group.name
     Sdf.AttributeSpec(spec, "sedris:transmittal:srf", _T.Token, _VARYING, True).default = group.srf
     if group.srf == GEOCENTRIC:
-        origin = placement.geocentric_origin(light.position for light in group.lights)
         Sdf.AttributeSpec(spec, _TRANSLATE, _T.Double3, _VARYING, False).default = origin
         Sdf.AttributeSpec(spec, "xformOpOrder", _T.TokenArray, _UNIFORM, False).default = _TRANSLATE_ONLY
     return spec
@@ -203,10 +205,10 @@ _OMNI_SCHEMAS = Sdf.TokenListOp.Create(prependedItems=[LIGHT_API])
 
 
 def _author_lights(group_spec: Sdf.PrimSpec, group_index: int, group: LightGroup,
-                   samples: Callable[[int, Light], LightSamples | None] | None,
+                   origin: tuple[float, float, float],
+                   samples: Callable[[int, int, Light], LightSamples | None] | None,
                    ies_assets: Mapping[tuple[int, int], str], scale_intensity_by_candela: bool) -> None:
     lights = group.lights
-    origin = group_origin(group)
     ox, oy, oz = origin
     names = UniqueNames()
     chunk_count = -(-len(lights) // LIGHTS_PER_CHUNK)
@@ -296,7 +298,7 @@ def _author_lights(group_spec: Sdf.PrimSpec, group_index: int, group: LightGroup
             AttributeSpec(prim, "sedris:lrp:activeLightValue", T_Bool, VARYING, True).default = \
                 light.active_light_value
             if samples is not None:
-                light_samples = samples(light_index, light)
+                light_samples = samples(group_index, light_index, light)
                 if light_samples is not None:
                     _author_samples(prim, light_samples, light)
 
