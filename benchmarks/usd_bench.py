@@ -19,7 +19,8 @@ Each side runs in a fresh Python process, so neither inherits the other's heap:
 
 Memory is the process's peak RSS (``ru_maxrss``) above its RSS right after its imports, so it counts each side's
 input data, its layer, and the save. The two sides run alternately, ``--repeat`` times each (3 by default), and
-each side's best time and smallest peak are kept: the machine is shared, and other load only ever adds. Before
+each side's best time and smallest peak are kept: the machine is shared, and other load only ever adds (the
+process CPU-time ratio and every run's time are printed too, to show that noise). Before
 measuring, both sides write the same 300 lights to ``.usda`` and the
 texts are compared, so the two really write the same scene.
 """
@@ -210,11 +211,12 @@ def worker(side: str, count: int, out: Path) -> dict:
     import sedris_light.usd.placement  # noqa: F401
     baseline = _rss_bytes()
     data = build_model(count) if side == "library" else build_plain(count)
-    start = time.perf_counter()
+    start, start_cpu = time.perf_counter(), time.process_time()
     (write_library if side == "library" else write_bare)(data, out)
-    seconds = time.perf_counter() - start
+    seconds, cpu_seconds = time.perf_counter() - start, time.process_time() - start_cpu
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024  # kilobytes on Linux
-    return {"seconds": seconds, "peak_bytes": peak - baseline, "file_bytes": out.stat().st_size}
+    return {"seconds": seconds, "cpu_seconds": cpu_seconds, "peak_bytes": peak - baseline,
+            "file_bytes": out.stat().st_size}
 
 
 def _run_worker(side: str, count: int, out: Path) -> dict:
@@ -249,6 +251,8 @@ def measure(count: int, repeat: int = 3) -> dict[str, float]:
                 out.unlink()
     library_seconds = min(r["seconds"] for r in runs["library"])
     bare_seconds = min(r["seconds"] for r in runs["bare"])
+    library_cpu = min(r["cpu_seconds"] for r in runs["library"])
+    bare_cpu = min(r["cpu_seconds"] for r in runs["bare"])
     library_peak = min(r["peak_bytes"] for r in runs["library"])
     bare_peak = min(r["peak_bytes"] for r in runs["bare"])
     return {
@@ -260,6 +264,10 @@ def measure(count: int, repeat: int = 3) -> dict[str, float]:
         "convert_usdc_mb": round(runs["library"][0]["file_bytes"] / 1e6, 1),
         "convert_sdf_time_ratio": round(library_seconds / bare_seconds, 3),
         "convert_sdf_memory_ratio": round(library_peak / bare_peak, 3),
+        # Process CPU time: less sensitive than wall time to other load on a shared machine (information only).
+        "convert_sdf_cpu_time_ratio": round(library_cpu / bare_cpu, 3),
+        "convert_library_runs_seconds": " ".join(f"{r['seconds']:.2f}" for r in runs["library"]),
+        "convert_bare_sdf_runs_seconds": " ".join(f"{r['seconds']:.2f}" for r in runs["bare"]),
     }
 
 

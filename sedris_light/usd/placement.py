@@ -1,7 +1,7 @@
 """The geometry of an exported light: its frame, its orientation quaternion, its ShapingAPI cone, its group origin.
 
-Pure Python (``math`` only, no ``pxr``), so the fast Sdf writer, the Usd-API reference in the tests and the reader
-share one definition.
+Pure Python (``math`` only, no ``pxr``), so the fast Sdf writer, the IES writer, the benchmark's bare script and the
+Usd-API reference in the tests share one definition.
 
 Conventions (SPEC 4 and 5):
 
