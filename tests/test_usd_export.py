@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 from pxr import Gf, Sdf, Usd, UsdGeom, UsdLux
 
 from sedris_light.errors import OutputError, SedrisLightError
-from sedris_light.lights import Light, LightColour, Lobe
+from sedris_light.lights import Lobe
 from sedris_light.usd import LightGroup, LightSamples, UsdExportError, placement, write_stage, writer
 from test_usd_helpers import (GEOCENTRIC, LSR, assert_valid, omni_light, seed_example_1, seed_example_2,
                               varied_lights)

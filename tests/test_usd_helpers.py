@@ -16,7 +16,7 @@ from pxr import Gf, Sdf, Usd, UsdGeom, UsdLux, UsdValidation, Vt
 from sedris_light.lights import Light, LightColour, Lobe
 from sedris_light.usd import placement
 from sedris_light.usd.naming import LIGHTS_PER_CHUNK, UniqueNames, chunk_name
-from sedris_light.usd.writer import LightGroup, LightSamples, group_origin
+from sedris_light.usd.writer import LightGroup, group_origin
 
 REPO = Path(__file__).resolve().parents[1]
 PLUGIN_FOLDER = REPO / "schemas" / "usd"

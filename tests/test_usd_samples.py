@@ -3,7 +3,6 @@ with all stock validators, read_stage, and back through the checker to the same 
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
 
 import numpy as np

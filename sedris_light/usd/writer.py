@@ -32,8 +32,8 @@ the Usd API would author.
 """
 from __future__ import annotations
 
-import math
 import os
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Iterable, Mapping, Sequence, Union
@@ -382,6 +382,17 @@ def _export(layer: Sdf.Layer, tmp: Path, target: Path) -> None:
     try:
         ok = layer.Export(str(tmp))
     except Tf.ErrorException as exc:
-        raise OutputError(f"cannot write {target}: {str(exc).strip()}", path=str(target)) from None
+        raise OutputError(f"cannot write {target}: {_usd_reason(exc)}", path=str(target)) from None
     if not ok:
         raise OutputError(f"cannot write {target}: the USD library could not save the layer", path=str(target))
+
+
+def _usd_reason(exc: Exception) -> str:
+    """The first of USD's errors, without its C++ location: a full disk posts one error per buffer flushed (70,000
+    lines for a small stage), each naming a source file of USD's build."""
+    first = str(exc).strip().splitlines()[0] if str(exc).strip() else "the USD library could not save the layer"
+    commentary = re.search(r" : '(.*)'\s*$", first)
+    reason = commentary.group(1) if commentary else first
+    if "too large" in reason.lower() or "no space" in reason.lower():
+        return "the disk is full or the file is too large"
+    return reason
