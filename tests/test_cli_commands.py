@@ -157,3 +157,14 @@ def _prims(spec):
     for child in spec.nameChildren:
         yield child
         yield from _prims(child)
+
+
+def test_convert_with_ies_profiles(tmp_path, cli):
+    out = tmp_path / "ex1.usda"
+    code, _, err = cli("convert", EX1, "-o", out, "--ies-tolerance", "0.01")
+    assert code == 0, err
+    profiles = sorted(tmp_path.rglob("*.ies"))
+    assert len(profiles) == 1 and profiles[0].read_text().startswith("IESNA:LM-63-2002")
+    reference = profiles[0].relative_to(tmp_path).as_posix()
+    assert f"@{reference}@" in out.read_text() or f"@./{reference}@" in out.read_text()
+    assert cli("convert", EX1, "-o", out, "--ies-tolerance", "0")[0] == 2
