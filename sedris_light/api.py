@@ -119,12 +119,20 @@ def _collector_paused():
 
     A transmittal becomes millions of small acyclic objects; CPython's collector would scan the growing heap again
     and again (it makes ``json.loads`` itself several times slower on a large file), and finds nothing to free.
+
+    Afterwards they are handed to the oldest generation at once (``gc.freeze`` moves every tracked object to the
+    permanent generation, ``gc.unfreeze`` back into the oldest), rather than left in the youngest, whose next
+    collection would scan them all (on 100,000 lights, as long again as the whole build). Skipped when the
+    program has frozen objects of its own, which unfreezing would release.
     """
     was_enabled = gc.isenabled()
     gc.disable()
     try:
         yield
     finally:
+        if gc.get_freeze_count() == 0:
+            gc.freeze()
+            gc.unfreeze()
         if was_enabled:
             gc.enable()
 

@@ -15,7 +15,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
-from pydantic import TypeAdapter, ValidationError
+from pydantic import BaseModel, TypeAdapter, ValidationError
 
 from . import drm
 from .issues import Issue, make_issue
@@ -68,13 +68,22 @@ _VALIDATORS = {name: _validator(model) for name, model in FIELDS_BY_CLASS.items(
 _RANGE_ERRORS = frozenset(("finite_number", "greater_than_equal", "less_than_equal", "greater_than", "less_than"))
 
 
+# A model instance is its four slots, set through BaseModel's own slot descriptors (what object.__setattr__ would
+# look up on every call); no model class defines __new__, so object.__new__ is its constructor.
+_new = object.__new__
+_set_dict = BaseModel.__dict__["__dict__"].__set__
+_set_fields_set = BaseModel.__dict__["__pydantic_fields_set__"].__set__
+_set_extra = BaseModel.__dict__["__pydantic_extra__"].__set__
+_set_private = BaseModel.__dict__["__pydantic_private__"].__set__
+
+
 def _construct(model: type, values: dict, private: dict | None = None):
     """A model instance from values that are already valid (pydantic's own model_construct is 3x slower)."""
-    obj = model.__new__(model)
-    object.__setattr__(obj, "__dict__", values)
-    object.__setattr__(obj, "__pydantic_fields_set__", set(values))
-    object.__setattr__(obj, "__pydantic_extra__", None)
-    object.__setattr__(obj, "__pydantic_private__", private)
+    obj = _new(model)
+    _set_dict(obj, values)
+    _set_fields_set(obj, set(values))
+    _set_extra(obj, None)
+    _set_private(obj, private)
     return obj
 
 
@@ -248,11 +257,14 @@ class _Builder:
         values = raw["fields"] if "fields" in raw else _EMPTY
         if type(values) is dict:
             self.members += len(values)
-            try:
-                fields = spec.validate(values)
-            except ValidationError as exc:
-                self.field_errors(exc, pointer, cls)
-                fields, ok = None, False
+            # No values: the class's defaults, validated once (a frozen model, so one instance serves all).
+            fields = spec.defaults if not values else None
+            if fields is None:
+                try:
+                    fields = spec.validate(values)
+                except ValidationError as exc:
+                    self.field_errors(exc, pointer, cls)
+                    fields, ok = None, False
         else:
             self.add("object-invalid", f"fields must be an object, not a JSON {_json_type(values)}",
                      f"{pointer}/fields")
@@ -265,24 +277,40 @@ class _Builder:
             self.add("object-invalid", f"components must be a list, not a JSON {_json_type(components)}",
                      f"{pointer}/components")
             components, ok = _EMPTY_LIST, False
-        allowed = spec.allowed
+        canonical = spec.canonical
         counts: dict[str, int] = {}
-        for i, child in enumerate(components):
-            child_pointer = f"{pointer}/components/{i}"
-            child_cls, node = self.object(child, child_pointer, depth + 1, spec.canonical)
-            if child_cls in allowed:
-                if node is None:
-                    ok = False
+        if components:
+            allowed = spec.allowed
+            child_depth = depth + 1
+            for i, child in enumerate(components):
+                child_pointer = f"{pointer}/components/{i}"
+                # The common case of self.object, inlined (a call per object is a tenth of the walk); anything
+                # unusual goes through self.object itself.
+                child_spec = None
+                if type(child) is dict:
+                    child_cls = child.get("class")
+                    if type(child_cls) is str:
+                        child_spec = _SPECS.get(child_cls)
+                if child_spec is not None and child_depth <= MAX_DEPTH and _OBJECT_MEMBERS.issuperset(child):
+                    self.members += len(child)
+                    node = self.modelled(child, child_pointer, child_depth, child_cls, child_spec)
+                    child_cls = child_spec.canonical
                 else:
-                    nodes.append(node)
-                children.append((child_cls, node, child_pointer))
-                counts[child_cls] = counts.get(child_cls, 0) + 1
-            elif child_cls is None:
-                ok = False
-            elif child_cls in _SPECS:
-                self.add("component-unexpected", f"{cls} cannot hold a {child_cls} (at {child_pointer})", pointer)
-                ok = False
-        for child_cls, least, most in spec.bounds:
+                    child_cls, node = self.object(child, child_pointer, child_depth, canonical)
+                if child_cls in allowed:
+                    if node is None:
+                        ok = False
+                    else:
+                        nodes.append(node)
+                    children.append((child_cls, node, child_pointer))
+                    counts[child_cls] = counts.get(child_cls, 0) + 1
+                elif child_cls is None:
+                    ok = False
+                elif child_cls in _SPECS:
+                    self.add("component-unexpected", f"{cls} cannot hold a {child_cls} (at {child_pointer})",
+                             pointer)
+                    ok = False
+        for child_cls, least, most in (spec.bounds if counts else spec.required):
             n = counts.get(child_cls, 0)
             if n < least or (most is not None and n > most):
                 self.add("component-count", f"{cls} must hold {_cardinality(least, most)} {child_cls}, "
@@ -294,7 +322,7 @@ class _Builder:
             if type(associations) is not list or any(type(a) is not str or not a for a in associations):
                 self.add("object-invalid", "associations must be a list of ids", f"{pointer}/associations")
                 associations, ok = _EMPTY_LIST, False
-            elif spec.canonical != "Colour_Index":
+            elif canonical != "Colour_Index":
                 self.add("association-count", f"{cls} takes no associations", pointer)
                 ok = False
         if spec.rule is not None and fields is not None:
@@ -305,16 +333,16 @@ class _Builder:
                 fields = outcome  # a rule may normalise values (Reference_Vector)
         if not ok:
             return None
-        node = spec.model.__new__(spec.model)
-        _set(node, "__dict__", {"id": raw.get("id"), "associations": associations, "class_": cls,
-                                "fields": fields, "components": nodes})
-        _set(node, "__pydantic_fields_set__", spec.fields_set)
-        _set(node, "__pydantic_extra__", None)
-        if spec.canonical == "Point":
-            _set(node, "__pydantic_private__", {"_pointer": pointer})
+        node = _new(spec.model)
+        _set_dict(node, {"id": raw.get("id"), "associations": associations, "class_": cls, "fields": fields,
+                         "components": nodes})
+        _set_fields_set(node, spec.fields_set)
+        _set_extra(node, None)
+        if canonical == "Point":
+            _set_private(node, {"_pointer": pointer})
         else:
-            _set(node, "__pydantic_private__", None)
-            if spec.canonical == "Pyramid_Directional_Light":
+            _set_private(node, None)
+            if canonical == "Pyramid_Directional_Light":
                 self.pyramid_pointers[id(node)] = pointer
         if "id" in raw:
             self.ids[raw["id"]].node = node
@@ -377,25 +405,34 @@ def _reference_vector(b: _Builder, raw, pointer, fields, children, associations)
         b.add("vector-not-unit", f"unit_vector has length {length!r}; it must be 1 within {_UNIT_TOLERANCE}",
               f"{pointer}/fields/unit_vector")
         return False
+    if length == 1.0:
+        return None  # dividing by 1 changes nothing
     return _construct(type(fields), {"vector_type": fields.vector_type,
                                      "unit_vector": [x / length, y / length, z / length]})
 
 
 def _lobe_data(b: _Builder, raw, pointer, fields, children, associations):
-    for name in ("horizontal_width", "vertical_width"):
-        if getattr(fields, name) == 0.0:
-            b.add("lobe-width-zero", f"{name} is 0: DRM 4.1 reads it as an empty lobe (DRM 4.0 read 0 as "
-                  "unbounded)", f"{pointer}/fields/{name}")
-    vectors = [node for cls, node, _ in children if cls == "Reference_Vector"]
-    if len(vectors) != 2 or any(v is None for v in vectors):
+    if fields.horizontal_width == 0.0 or fields.vertical_width == 0.0:
+        for name in ("horizontal_width", "vertical_width"):
+            if getattr(fields, name) == 0.0:
+                b.add("lobe-width-zero", f"{name} is 0: DRM 4.1 reads it as an empty lobe (DRM 4.0 read 0 as "
+                      "unbounded)", f"{pointer}/fields/{name}")
+    # A Lobe_Data's children are its Reference_Vectors (the only class it may hold).
+    if len(children) != 2:
         return None
-    types = sorted(v.fields.vector_type for v in vectors)
-    if types != ["SE_REFVEC_LIGHT_DIRECTION", "SE_REFVEC_VERTICAL_AXIS"]:
+    first, second = children[0][1], children[1][1]
+    if first is None or second is None:
+        return None
+    first, second = first.fields, second.fields
+    if first.vector_type == "SE_REFVEC_LIGHT_DIRECTION" and second.vector_type == "SE_REFVEC_VERTICAL_AXIS":
+        f, u = first.unit_vector, second.unit_vector
+    elif first.vector_type == "SE_REFVEC_VERTICAL_AXIS" and second.vector_type == "SE_REFVEC_LIGHT_DIRECTION":
+        f, u = second.unit_vector, first.unit_vector
+    else:
+        types = sorted((first.vector_type, second.vector_type))
         b.add("lobe-vectors", "Lobe_Data must hold one SE_REFVEC_LIGHT_DIRECTION and one SE_REFVEC_VERTICAL_AXIS "
               f"Reference_Vector, it holds {', '.join(types)}", pointer)
         return False
-    f = next(v for v in vectors if v.fields.vector_type == "SE_REFVEC_LIGHT_DIRECTION").fields.unit_vector
-    u = next(v for v in vectors if v.fields.vector_type == "SE_REFVEC_VERTICAL_AXIS").fields.unit_vector
     angle = _angle_between(f, u)
     off_parallel = min(angle, math.pi - angle)
     if off_parallel < _PARALLEL_ERROR:
@@ -410,8 +447,10 @@ def _lobe_data(b: _Builder, raw, pointer, fields, children, associations):
 
 def _angle_between(a, c) -> float:
     # atan2 of |a x c| and a . c keeps its digits near 0 and near pi, where acos of the dot product loses them.
-    cross = (a[1] * c[2] - a[2] * c[1], a[2] * c[0] - a[0] * c[2], a[0] * c[1] - a[1] * c[0])
-    return math.atan2(math.sqrt(sum(v * v for v in cross)), sum(p * q for p, q in zip(a, c)))
+    a0, a1, a2 = a
+    c0, c1, c2 = c
+    x, y, z = a1 * c2 - a2 * c1, a2 * c0 - a0 * c2, a0 * c1 - a1 * c0
+    return math.atan2(math.sqrt(x * x + y * y + z * z), a0 * c0 + a1 * c1 + a2 * c2)
 
 
 def _light_rendering_properties(b: _Builder, raw, pointer, fields, children, associations):
@@ -432,6 +471,8 @@ def _primitive_colour(b: _Builder, raw, pointer, fields, children, associations)
 
 
 def _colour_mapping(b: _Builder, pointer: str, mapping: list[str]) -> bool:
+    if len(mapping) == 1:
+        return True  # one member: neither repeated nor combined
     where = f"{pointer}/fields/colour_mapping"
     if not mapping:
         b.add("colour-mapping-empty", "colour_mapping must not be empty", where)
@@ -476,12 +517,16 @@ def _colour_table_group(b: _Builder, raw, pointer, fields, children, association
 
 
 def _point(b: _Builder, raw, pointer, fields, children, associations):
-    lrp = next((node for cls, node, _ in children if cls == "Light_Rendering_Properties"), None)
-    has_lrp = any(cls == "Light_Rendering_Properties" for cls, _, _ in children)
-    colour_children = [(node, p) for cls, node, p in children if cls in ("Colour_Index", "Inline_Colour")]
-    if any(node is None for node, _ in colour_children):
-        return False  # a colour with its own error: rules across the colours would only echo it
-    colours = colour_children
+    lrp = None
+    has_lrp = False
+    colours = []
+    for cls, node, child_pointer in children:
+        if cls == "Colour_Index" or cls == "Inline_Colour":
+            if node is None:
+                return False  # a colour with its own error: rules across the colours would only echo it
+            colours.append((node, child_pointer))
+        elif cls == "Light_Rendering_Properties" and not has_lrp:
+            lrp, has_lrp = node, True
     if not has_lrp:
         for node, child_pointer in colours:
             if any(m in LIGHT_MAPPINGS for m in node.fields.colour_mapping):
@@ -490,8 +535,14 @@ def _point(b: _Builder, raw, pointer, fields, children, associations):
                 return False
         b.add("point-not-light", "this Point has no Light_Rendering_Properties, so it is not a light", pointer)
         return None
-    primaries = [(n, p) for n, p in colours if n.fields.colour_mapping == ["Primary_Light_Rendering_Behaviour"]]
-    secondaries = [(n, p) for n, p in colours if n.fields.colour_mapping == ["Secondary_Light_Rendering_Behaviour"]]
+    primaries = []
+    secondaries = []
+    for colour in colours:
+        mapping = colour[0].fields.colour_mapping
+        if mapping == _PRIMARY_ONLY:
+            primaries.append(colour)
+        elif mapping == _SECONDARY_ONLY:
+            secondaries.append(colour)
     ok = True
     if not primaries:
         b.add("colour-primary-missing", "this light has no colour with colour_mapping "
@@ -523,6 +574,9 @@ def _point(b: _Builder, raw, pointer, fields, children, associations):
     return None
 
 
+_PRIMARY_ONLY = ["Primary_Light_Rendering_Behaviour"]
+_SECONDARY_ONLY = ["Secondary_Light_Rendering_Behaviour"]
+
 _RULES_BY_CLASS = {
     "Reference_Vector": _reference_vector, "Lobe_Data": _lobe_data,
     "Light_Rendering_Properties": _light_rendering_properties, "Primitive_Colour": _primitive_colour,
@@ -542,6 +596,15 @@ class _ClassSpec:
     rule: Any
     srf: str | None            # the only SRF this class may appear in (the concrete locations)
     fields_set: set[str]
+    required: tuple[tuple[str, int, int | None], ...]   # the bounds a leaf (no components) can fail
+    defaults: Any              # the fields of an object that gives none (None when some field is required)
+
+
+def _defaults(validate) -> Any:
+    try:
+        return validate({})
+    except ValidationError:
+        return None
 
 
 def _spec(name: str) -> _ClassSpec:
@@ -554,13 +617,15 @@ def _spec(name: str) -> _ClassSpec:
                       tuple((c, least, most) for c, (least, most) in children.items()
                             if least > 0 or most is not None),
                       _RULES_BY_CLASS.get(canonical), drm.LOCATION_SRF.get(name),
-                      {"id", "associations", "class_", "fields", "components"})
+                      {"id", "associations", "class_", "fields", "components"},
+                      tuple((c, least, most) for c, (least, most) in children.items() if least > 0),
+                      _defaults(_VALIDATORS[name]))
 
 
 _SPECS: dict[str, _ClassSpec] = {name: _spec(name) for name in NODE_BY_CLASS}
+assert all(spec.model.__new__ is object.__new__ for spec in _SPECS.values())
 _EMPTY: dict = {}
 _EMPTY_LIST: list = []
-_set = object.__setattr__
 
 
 def _cardinality(least: int, most: int | None) -> str:

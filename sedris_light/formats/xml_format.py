@@ -20,7 +20,9 @@ from ..issues import Issue, make_issue
 from . import RawDocument, ReadFailure
 from .json_format import decode_text
 
-_NUMBER = re.compile(r"-?(?:0|[1-9][0-9]*)(?:\.[0-9]+)?(?:[eE][+-]?[0-9]+)?\Z")
+_NUMBER_PATTERN = r"-?(?:0|[1-9][0-9]*)(?:\.[0-9]+)?(?:[eE][+-]?[0-9]+)?"
+_NUMBER = re.compile(_NUMBER_PATTERN + r"\Z")
+_VECTOR = re.compile(f"{_NUMBER_PATTERN}(?: {_NUMBER_PATTERN})*" + r"\Z")  # numbers, one space apart
 _INTEGER = re.compile(r"[+-]?[0-9]+\Z")
 _BOOLEANS = {"SE_TRUE": True, "SE_FALSE": False, "true": True, "false": False}
 _RESERVED = ("id", "associations")
@@ -43,6 +45,20 @@ def _parser() -> etree.XMLParser:
 
 def parse(data: bytes) -> etree._Element:
     """The root element of safe XML, or a ReadFailure."""
+    data = _checked(data)
+    try:
+        root = etree.fromstring(data, _parser())
+    except etree.XMLSyntaxError as exc:
+        raise ReadFailure(_syntax_issue(exc)) from None
+    docinfo = root.getroottree().docinfo
+    if docinfo.doctype or docinfo.internalDTD is not None or docinfo.externalDTD is not None:
+        raise ReadFailure(make_issue("xml-doctype", "XML with a DOCTYPE is refused", "", 1, None))
+    return root
+
+
+def _checked(data: bytes) -> bytes:
+    """The document without a byte-order mark, checked before it is parsed (UTF-8, no DOCTYPE, no other encoding
+    declared), or a ReadFailure."""
     decode_text(data)  # invalid UTF-8 is reported the same way in both encodings
     if data.startswith(b"\xef\xbb\xbf"):
         data = data[3:]
@@ -58,14 +74,7 @@ def parse(data: bytes) -> etree._Element:
         name = declared.group(1).decode("ascii", "replace")
         raise ReadFailure(make_issue("encoding-invalid", f"the XML declaration says encoding={name!r}; "
                                      "sedris-light files are UTF-8", "", 1, declared.start(1) + 1))
-    try:
-        root = etree.fromstring(data, _parser())
-    except etree.XMLSyntaxError as exc:
-        raise ReadFailure(_syntax_issue(exc)) from None
-    docinfo = root.getroottree().docinfo
-    if docinfo.doctype or docinfo.internalDTD is not None or docinfo.externalDTD is not None:
-        raise ReadFailure(make_issue("xml-doctype", "XML with a DOCTYPE is refused", "", 1, None))
-    return root
+    return data
 
 
 def _syntax_issue(exc: etree.XMLSyntaxError) -> Issue:
@@ -85,6 +94,9 @@ def _syntax_issue(exc: etree.XMLSyntaxError) -> Issue:
 
 
 def read(data: bytes) -> RawDocument:
+    plain = _read_plain(data)
+    if plain is not None:
+        return plain
     root = parse(data)
     issues: list[Issue] = []
     if root.tag != "Transmittal":
@@ -100,6 +112,117 @@ def read(data: bytes) -> RawDocument:
 
 
 _MAX_DEPTH = 200
+
+
+# ------------------------------------------------------------------------------------------ the common case
+
+class _NotPlain(Exception):
+    """The document needs the full reader."""
+
+
+class _Target:
+    """A parser target: the parser calls its start, end, data, doctype and close as it reads."""
+
+
+def _read_plain(data: bytes) -> RawDocument | None:
+    """The tree of a plain document (it parses, its root is <Transmittal>, no element is in a namespace or nested
+    deeper than _MAX_DEPTH, and it holds no text but whitespace), in one pass of the parser that builds no element
+    tree: the same tree as the full reader gives, with no issues. None for any other document, which the full
+    reader then reads and reports on. Lines for the model's issues come from a tree parsed only when one is asked
+    for (see _LazyLocator).
+
+    The conversions are _convert's, written out: this runs once per element of a large file.
+    """
+    data = _checked(data)
+    if b"&" in data:
+        return None  # the parser hands a target "&#38;" for each "&" in an attribute value, where a tree has "&"
+    stack: list[Any] = []
+    texts: list[str] = []
+    objects: list[dict] = []
+    kinds_by_class = _FIELD_KINDS
+    number, vector, integer, booleans = _NUMBER.match, _VECTOR.match, _INTEGER.match, _BOOLEANS
+    found: dict[str, Any] = {}
+
+    def start(tag: str, attrib) -> None:
+        if tag[0] == "{" or len(stack) > _MAX_DEPTH:
+            raise _NotPlain
+        if not stack:
+            if tag != "Transmittal":
+                raise _NotPlain
+            found["tree"] = dict(attrib)
+            stack.append(objects)
+            return
+        obj: dict[str, Any] = {"class": tag}
+        kinds = kinds_by_class.get(tag)
+        if kinds is None:
+            kinds = kinds_by_class[tag] = field_kinds(tag)
+        if attrib:
+            fields: dict[str, Any] = {}
+            for key, value in attrib.items():
+                if key == "id":
+                    obj["id"] = value
+                elif key == "associations":
+                    obj["associations"] = value.split(" ") if value else []
+                else:
+                    kind = kinds.get(key)
+                    if kind == "real":
+                        fields[key] = float(value) if number(value) else value
+                    elif kind == "vector":
+                        fields[key] = list(map(float, value.split(" "))) if vector(value) else value
+                    elif kind == "bool":
+                        fields[key] = booleans.get(value, value)
+                    elif kind == "set":
+                        fields[key] = value.split(" ") if value else []
+                    elif kind == "int":
+                        fields[key] = int(value) if integer(value) and len(value) < 4000 else value
+                    else:
+                        fields[key] = value
+            if fields:
+                obj["fields"] = fields
+        parent = stack[-1]
+        if parent is objects:
+            objects.append(obj)
+        elif "components" in parent:
+            parent["components"].append(obj)
+        else:
+            parent["components"] = [obj]
+        stack.append(obj)
+
+    def not_plain(*_: Any) -> None:
+        raise _NotPlain
+
+    pop = stack.pop
+    target = _Target()
+    target.start = start
+    target.end = lambda tag: pop()
+    target.data = texts.append       # checked once at the end: a call per text costs more than the check
+    target.doctype = not_plain
+    target.close = lambda: None
+    try:
+        etree.fromstring(data, etree.XMLParser(target=target, **_PARSER_OPTIONS))
+    except (_NotPlain, etree.XMLSyntaxError):
+        return None
+    if texts and not "".join(texts).isspace():
+        return None
+    tree = found["tree"]
+    tree["objects"] = objects
+    return RawDocument(tree=tree, encoding="xml", locate=_LazyLocator(data))
+
+
+_FIELD_KINDS: dict[str, dict[str, str]] = {}
+
+
+class _LazyLocator:
+    """_Locator over the element tree of the document, parsed on first use."""
+
+    def __init__(self, data: bytes):
+        self.data = data
+        self.locator: _Locator | None = None
+
+    def __call__(self, pointer: str) -> tuple[int | None, int | None]:
+        if self.locator is None:
+            self.locator = _Locator(parse(self.data))
+        return self.locator(pointer)
 
 
 def _element_to_object(element: etree._Element, pointer: str, issues: list[Issue], depth: int) -> dict:
