@@ -7,16 +7,33 @@ mistake is one located message, never a traceback.
 """
 from __future__ import annotations
 
+import os
 import signal
 import sys
-import traceback
 
-import click
 
-from sedris_light import __version__
-from sedris_light.errors import SedrisLightError
+def _interrupted_while_starting(signum, frame):  # pragma: no cover - timing-dependent; tested in a subprocess
+    # Ctrl-C (or SIGTERM) while the modules below load: nothing has been read or written yet, so leave at once,
+    # with the exit code of an interrupted run and without the traceback of an import cut short.
+    os.write(2, b"interrupted\n")
+    os._exit(128 + signum)
 
-from .commands import register
+
+# Installed before the heavy imports (click, pydantic, lxml: about half a second), which a signal could otherwise
+# cut short with a traceback; main() replaces it once the commands can clean up after themselves. Only when this
+# process is the program (the console script, or python -m): a test process that imports run() keeps its own.
+if __name__ == "__main__" or os.path.basename(sys.argv[0] if sys.argv else "").startswith("sedris-light"):
+    signal.signal(signal.SIGINT, _interrupted_while_starting)
+    signal.signal(signal.SIGTERM, _interrupted_while_starting)
+
+import traceback  # noqa: E402
+
+import click  # noqa: E402
+
+from sedris_light import __version__  # noqa: E402
+from sedris_light.errors import SedrisLightError  # noqa: E402
+
+from .commands import register  # noqa: E402
 
 CONTEXT = {"help_option_names": ["-h", "--help"], "max_content_width": 100}
 
@@ -30,12 +47,31 @@ def cli() -> None:
 register(cli)
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM (a pipeline's timeout, ``kill``), raised like Ctrl-C's KeyboardInterrupt so that the same clean-up
+    runs: the temporary file of an output being written is removed and the original output stays as it was."""
+
+
+def _terminate(signum, frame):
+    raise Terminated()
+
+
 def main(argv: list[str] | None = None) -> None:
     # Past RLIMIT_FSIZE the kernel would kill the process with SIGXFSZ; ignored, the write fails with EFBIG and
     # becomes a clean "cannot write" message instead.
     if hasattr(signal, "SIGXFSZ"):
         signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    signal.signal(signal.SIGTERM, _terminate)
     sys.exit(run(argv))
+
+
+def _interrupted(cause: BaseException | None) -> int:
+    if isinstance(cause, Terminated):
+        click.echo("terminated", err=True)
+        return 128 + signal.SIGTERM
+    click.echo("interrupted", err=True)
+    return 130
 
 
 def run(argv: list[str] | None = None) -> int:
@@ -43,12 +79,10 @@ def run(argv: list[str] | None = None) -> int:
         result = cli.main(args=argv, prog_name="sedris-light", standalone_mode=False)
     except click.exceptions.Exit as exc:
         return exc.exit_code
-    except click.exceptions.Abort:
-        click.echo("interrupted", err=True)
-        return 130
-    except KeyboardInterrupt:
-        click.echo("interrupted", err=True)
-        return 130
+    except click.exceptions.Abort as exc:  # click turns a KeyboardInterrupt into Abort, keeping it as the cause
+        return _interrupted(exc.__cause__)
+    except KeyboardInterrupt as exc:
+        return _interrupted(exc)
     except click.ClickException as exc:
         exc.show()
         return exc.exit_code

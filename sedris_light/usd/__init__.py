@@ -7,10 +7,15 @@
 The hierarchy, the intensity and colour mapping and the geocentric origin are documented in :mod:`.writer`,
 :mod:`.placement` and :mod:`.reader`.
 """
-from .errors import UsdExportError, UsdImportError
-from .ies import write_ies
-from .reader import read_stage, read_stage_groups
-from .writer import LightGroup, LightSamples, StageSummary, write_stage
+from ..atomic import signals_held
+
+# Ctrl-C is held while pxr loads: its C++ module loader would swallow the KeyboardInterrupt (printing a traceback)
+# and the command would run on; held, it is delivered once the import is done and the run stops cleanly.
+with signals_held():
+    from .errors import UsdExportError, UsdImportError
+    from .ies import write_ies
+    from .reader import read_stage, read_stage_groups
+    from .writer import LightGroup, LightSamples, StageSummary, write_stage
 
 __all__ = ["LightGroup", "LightSamples", "StageSummary", "UsdExportError", "UsdImportError", "read_stage",
            "read_stage_groups", "write_ies", "write_stage"]
