@@ -180,7 +180,7 @@ class _Builder:
             return None, None
         self.members += len(raw)
         cls = raw.get("class")
-        spec = _SPECS.get(cls)  # type: ignore[arg-type]
+        spec = _SPECS.get(cls) if type(cls) is str else None  # a list or object as class is unhashable
         if spec is not None and depth <= MAX_DEPTH and _OBJECT_MEMBERS.issuperset(raw):
             return spec.canonical, self.modelled(raw, pointer, depth, cls, spec)
         return self.unusual_object(raw, pointer, depth, parent, cls)

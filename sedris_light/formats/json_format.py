@@ -16,6 +16,7 @@ import json
 import json.decoder
 import json.scanner
 import re
+import sys
 from typing import Any
 
 from ..issues import Issue, make_issue
@@ -224,7 +225,15 @@ class _LazyLocator:
 
     def tree(self) -> Any:
         if self._tree is None:
-            self._tree = _positioned_parse(self.text)
+            # The pure-Python scanner takes about three frames per level where the C parser, which already read
+            # this text, takes one: without more room a file the C parser read (up to ~1,000 levels) would lose
+            # its lines and columns. Python-to-Python calls do not grow the C stack, so the room is safe.
+            limit = sys.getrecursionlimit()
+            sys.setrecursionlimit(max(limit, 5 * limit + 100))
+            try:
+                self._tree = _positioned_parse(self.text)
+            finally:
+                sys.setrecursionlimit(limit)
         return self._tree
 
     def locate(self, pointer: str) -> Location:
