@@ -1,0 +1,1 @@
+sedris-light/1
