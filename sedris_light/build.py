@@ -20,7 +20,7 @@ from pydantic import BaseModel, TypeAdapter, ValidationError
 from . import drm
 from .issues import Issue, make_issue
 from .model import (FIELDS_BY_CLASS, FORMAT, LIGHT_MAPPINGS, NODE_BY_CLASS, SRFS, ColourIndex,
-                    ColourTableGroup, LobeData, Point, ReferenceVector, Transmittal)
+                    ColourTableGroup, LobeData, Point, PyramidDirectionalLight, ReferenceVector, Transmittal)
 
 #: Deepest object nesting accepted (real transmittals nest about ten levels; DRM aggregates add a few).
 MAX_DEPTH = 64
@@ -405,10 +405,10 @@ def _reference_vector(b: _Builder, raw, pointer, fields, children, associations)
         b.add("vector-not-unit", f"unit_vector has length {length!r}; it must be 1 within {_UNIT_TOLERANCE}",
               f"{pointer}/fields/unit_vector")
         return False
-    if length == 1.0:
-        return None  # dividing by 1 changes nothing
-    return _construct(type(fields), {"vector_type": fields.vector_type,
-                                     "unit_vector": [x / length, y / length, z / length]})
+    ux, uy, uz = x / length, y / length, z / length
+    if ux == x and uy == y and uz == z:
+        return None  # already unit to the last bit (a quotient keeps its dividend's sign, -0.0 included)
+    return _construct(type(fields), {"vector_type": fields.vector_type, "unit_vector": [ux, uy, uz]})
 
 
 def _lobe_data(b: _Builder, raw, pointer, fields, children, associations):
@@ -454,6 +454,8 @@ def _angle_between(a, c) -> float:
 
 
 def _light_rendering_properties(b: _Builder, raw, pointer, fields, children, associations):
+    if len(children) < 2:
+        return None
     directional = [cls for cls, _, _ in children if cls in drm.DIRECTIONAL]
     if len(directional) > 1:
         b.add("lrp-multiple-directional", "a Light_Rendering_Properties holds at most one directional behaviour, "
@@ -463,11 +465,12 @@ def _light_rendering_properties(b: _Builder, raw, pointer, fields, children, ass
 
 
 def _primitive_colour(b: _Builder, raw, pointer, fields, children, associations):
-    if not any(cls in _COLOUR_DATA for cls, _, _ in children):
-        b.add("primitive-colour-empty", "a Primitive_Colour needs at least one of Ambient_Colour, Diffuse_Colour, "
-              "Emissive_Colour, Specular_Colour", pointer)
-        return False
-    return None
+    for cls, _, _ in children:
+        if cls in _COLOUR_DATA:
+            return None
+    b.add("primitive-colour-empty", "a Primitive_Colour needs at least one of Ambient_Colour, Diffuse_Colour, "
+          "Emissive_Colour, Specular_Colour", pointer)
+    return False
 
 
 def _colour_mapping(b: _Builder, pointer: str, mapping: list[str]) -> bool:
@@ -557,7 +560,11 @@ def _point(b: _Builder, raw, pointer, fields, children, associations):
         ok = False
     if not ok or lrp is None:
         return None if ok else False
-    pyramid = lrp.pyramid
+    pyramid = None
+    for component in lrp.components:   # lrp.pyramid, without a generator
+        if isinstance(component, PyramidDirectionalLight):
+            pyramid = component
+            break
     if pyramid is not None:
         primary = primaries[0][0]
         full = primary.fields.intensity_level if isinstance(primary, ColourIndex) else 1.0
@@ -566,12 +573,14 @@ def _point(b: _Builder, raw, pointer, fields, children, associations):
             b.add("minimum-above-full", f"minimum_colour_intensity {minimum!r} is above the primary full intensity "
                   f"{full!r}: the intensity rises away from the axis",
                   f"{b.pyramid_pointers[id(pyramid)]}/fields/minimum_colour_intensity")
-        lobe = pyramid.lobe.fields
-        if (secondaries and pyramid.fields.invisible_behind and
-                abs(lobe.horizontal_width - math.pi) <= 1e-9 and abs(lobe.vertical_width - math.pi) <= 1e-9):
+        if secondaries and pyramid.fields.invisible_behind and _bidirectional(pyramid.lobe.fields):
             b.add("bidirectional-recipe", "the DRM's bi-directional recipe (widths π, invisible_behind, a secondary "
                   "colour): the secondary colour can never be seen", pointer)
     return None
+
+
+def _bidirectional(lobe) -> bool:
+    return abs(lobe.horizontal_width - math.pi) <= 1e-9 and abs(lobe.vertical_width - math.pi) <= 1e-9
 
 
 _PRIMARY_ONLY = ["Primary_Light_Rendering_Behaviour"]
