@@ -29,7 +29,7 @@ from typing import Any
 
 from pxr import Sdf, Tf
 
-from .errors import UsdImportError
+from .errors import UsdImportError, usd_reason
 from .writer import FORMAT, WORLD
 
 PALETTE_ID = "sedris_light_palette"
@@ -90,7 +90,7 @@ def _open(path: str | os.PathLike) -> Sdf.Layer:
         # OpenAsAnonymous, not FindOrOpen: a layer cached by an earlier call would hide a rewritten file.
         layer = Sdf.Layer.OpenAsAnonymous(str(path))
     except Tf.ErrorException as exc:
-        raise UsdImportError(f"{path}: not a readable USD file ({str(exc).strip()})", path=str(path)) from None
+        raise UsdImportError(f"{path}: not a readable USD file ({usd_reason(exc)})", path=str(path)) from None
     if layer is None:
         raise UsdImportError(f"{path}: not a readable USD file", path=str(path))
     return layer

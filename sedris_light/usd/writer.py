@@ -33,7 +33,6 @@ the Usd API would author.
 from __future__ import annotations
 
 import os
-import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Iterable, Mapping, Sequence, Union
@@ -44,7 +43,7 @@ from .. import atomic
 from ..errors import OutputError
 from ..lights import Light
 from . import placement
-from .errors import UsdExportError
+from .errors import UsdExportError, usd_reason
 from .naming import LIGHTS_PER_CHUNK, UniqueNames, chunk_name
 from .schema import COLOUR_SOURCES, LIGHT_API, SRFS, TRANSMITTAL_API
 
@@ -382,17 +381,7 @@ def _export(layer: Sdf.Layer, tmp: Path, target: Path) -> None:
     try:
         ok = layer.Export(str(tmp))
     except Tf.ErrorException as exc:
-        raise OutputError(f"cannot write {target}: {_usd_reason(exc)}", path=str(target)) from None
+        reason = usd_reason(exc, "the USD library could not save the layer")
+        raise OutputError(f"cannot write {target}: {reason}", path=str(target)) from None
     if not ok:
         raise OutputError(f"cannot write {target}: the USD library could not save the layer", path=str(target))
-
-
-def _usd_reason(exc: Exception) -> str:
-    """The first of USD's errors, without its C++ location: a full disk posts one error per buffer flushed (70,000
-    lines for a small stage), each naming a source file of USD's build."""
-    first = str(exc).strip().splitlines()[0] if str(exc).strip() else "the USD library could not save the layer"
-    commentary = re.search(r" : '(.*)'\s*$", first)
-    reason = commentary.group(1) if commentary else first
-    if "too large" in reason.lower() or "no space" in reason.lower():
-        return "the disk is full or the file is too large"
-    return reason
