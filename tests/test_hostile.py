@@ -445,3 +445,44 @@ def test_nul_in_an_id_is_refused(tmp_path):
     assert run.returncode == 1 and "[character-invalid]" in run.stderr
     assert "/objects/0/id" in run.stderr
     assert sorted(p.name for p in tmp_path.iterdir()) == ["nul.json"]
+
+
+# ------------------------------------------------------------------------------------- broken stages to import
+
+@pytest.fixture(scope="module")
+def seed_stages(tmp_path_factory) -> dict[str, bytes]:
+    folder = tmp_path_factory.mktemp("stages")
+    stages = {}
+    for suffix in (".usda", ".usdc"):
+        run = watched("convert", generate.SEED_JSON, "-o", folder / f"seed{suffix}", memory=USD_MEMORY)
+        assert run.returncode == 0, run.stderr
+        stages[suffix] = (folder / f"seed{suffix}").read_bytes()
+    return stages
+
+
+@pytest.mark.parametrize("damage", ["not-utf8", "truncated", "zeroed", "empty", "json-named-usda"])
+@pytest.mark.parametrize("suffix", [".usda", ".usdc"])
+def test_a_broken_stage_is_a_clean_import_error(seed_stages, tmp_path, damage, suffix):
+    """import reads files too. Regression: a .usda that is not UTF-8 made USD's own error message fail to
+    decode (UnicodeDecodeError: exit 3, a traceback); and USD's errors came with their C++ source locations."""
+    data = seed_stages[suffix]
+    if damage == "not-utf8":
+        at = data.index(b"sedris:sourceId") if suffix == ".usda" else len(data) // 2
+        data = data[:at] + b"\xf3\x28\xff" + data[at + 3:]
+    elif damage == "truncated":
+        data = data[: len(data) * 2 // 3]
+    elif damage == "zeroed":
+        data = data[:64] + b"\0" * 256 + data[320:]
+    elif damage == "empty":
+        data = b""
+    else:
+        data = generate.seed_json()
+    stage = tmp_path / f"broken{suffix}"
+    stage.write_bytes(data)
+    out = tmp_path / "back.json"
+    run = watched("import", stage, "-o", out, memory=USD_MEMORY)
+    assert run.returncode == 1, (run.returncode, run.stderr[-1500:])
+    assert "Traceback" not in run.stderr
+    assert run.stderr.startswith("error: ") and len(run.stderr.splitlines()) == 1, run.stderr[-1500:]
+    assert "pxrInternal" not in run.stderr and ".cpp" not in run.stderr
+    assert not out.exists()
