@@ -318,11 +318,11 @@ class _Builder:
                 ok = False
 
         associations = raw["associations"] if "associations" in raw else _EMPTY_LIST
-        if associations:
+        if associations is not _EMPTY_LIST:  # not `if associations`: null, false, 0, "" and {} are wrong too
             if type(associations) is not list or any(type(a) is not str or not a for a in associations):
                 self.add("object-invalid", "associations must be a list of ids", f"{pointer}/associations")
                 associations, ok = _EMPTY_LIST, False
-            elif canonical != "Colour_Index":
+            elif associations and canonical != "Colour_Index":
                 self.add("association-count", f"{cls} takes no associations", pointer)
                 ok = False
         if spec.rule is not None and fields is not None:
