@@ -198,9 +198,16 @@ def _read_plain(data: bytes) -> RawDocument | None:
     target.data = texts.append       # checked once at the end: a call per text costs more than the check
     target.doctype = not_plain
     target.close = lambda: None
+    parser = etree.XMLParser(target=target, **_PARSER_OPTIONS)
     try:
-        etree.fromstring(data, etree.XMLParser(target=target, **_PARSER_OPTIONS))
+        etree.fromstring(data, parser)
     except (_NotPlain, etree.XMLSyntaxError):
+        return None
+    if len(parser.error_log):
+        # What a tree parse refuses, a target parse may only log and read on: an undeclared prefix (x:green is
+        # handed over as green) or a name like ":green". Anything the parser said sends the document to the full
+        # reader, which refuses it; the fuzzing found ':green' read here as a field and refused by the tree
+        # parse behind the locator (an internal error).
         return None
     if texts and not "".join(texts).isspace():
         return None
@@ -221,7 +228,10 @@ class _LazyLocator:
 
     def __call__(self, pointer: str) -> tuple[int | None, int | None]:
         if self.locator is None:
-            self.locator = _Locator(parse(self.data))
+            try:
+                self.locator = _Locator(parse(self.data))
+            except ReadFailure:  # the two parses disagree (a bug): an issue without a line, not a crash
+                return None, None
         return self.locator(pointer)
 
 
