@@ -78,7 +78,7 @@ def commands(quick: bool, threads: int, chart: str | None) -> dict[str, list[str
                  "--repeat", "3" if quick else "7", "--accuracy", "1000" if quick else "5000",
                  "--python-samples", "100000" if quick else "300000"],
         "convert": [py, str(HERE / "usd_bench.py"), "--lights", lights, "--repeat", "2" if quick else "3"],
-        "parse": [py, str(HERE / "parse_bench.py"), "--lights", lights, "--repeat", "3" if quick else "5"],
+        "parse": [py, str(HERE / "parse_bench.py"), "--lights", lights, "--repeat", "5"],
         "methods": methods,
     }
 
