@@ -135,6 +135,14 @@ def default_jobs(n_files: int) -> int:
     return 1 if n_files < 2 else max(1, min(os.cpu_count() or 1, n_files))
 
 
+def _worker_signals() -> None:
+    """In a pool worker: Ctrl-C is the parent's to handle (it stops the workers), and SIGTERM simply ends the
+    worker (not the command line's handler, inherited through fork, which would print a traceback)."""
+    import signal
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
 def run_batch(items: Sequence[BatchInput], options: ValidateOptions, *, jobs: int | None = None,
               executor: Executor | None = None, progress=None) -> Report:
     """Check every input, results in input order whatever the executor.
@@ -149,7 +157,7 @@ def run_batch(items: Sequence[BatchInput], options: ValidateOptions, *, jobs: in
         _collect(report, results, progress)
         return report
     own = executor is None
-    pool = executor or ProcessPoolExecutor(max_workers=jobs)
+    pool = executor or ProcessPoolExecutor(max_workers=jobs, initializer=_worker_signals)
     try:
         chunk = max(1, min(64, len(items) // (4 * max(jobs, 1)) or 1))
         if isinstance(pool, ProcessPoolExecutor):
@@ -157,6 +165,14 @@ def run_batch(items: Sequence[BatchInput], options: ValidateOptions, *, jobs: in
         else:
             results = (f.result() for f in [pool.submit(check_one, item, options) for item in items])
         _collect(report, results, progress)
+    except KeyboardInterrupt:
+        if own:  # Ctrl-C: stop the workers now, not after the files they hold (that took up to 15 s)
+            workers = getattr(pool, "_processes", None) or {}  # pid -> Process (no public way before 3.14)
+            for process in list(workers.values()):
+                process.terminate()
+            pool.shutdown(wait=False, cancel_futures=True)
+            own = False
+        raise
     finally:
         if own:
             pool.shutdown(wait=True, cancel_futures=True)
