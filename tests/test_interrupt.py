@@ -203,6 +203,30 @@ def test_a_finished_conversion_replaces_the_original(outcomes, tmp_path_factory)
     assert layer.GetPrimAtPath(f"/World/many/Lights_{(LIGHTS - 1) // 1000:04d}/L{LIGHTS - 1:06d}") is not None
 
 
+def test_ctrl_c_stops_a_parallel_validation_at_once(big_input, tmp_path):
+    """Ctrl-C at a terminal reaches the whole process group, pool workers too. Regression: the workers printed
+    tracebacks (or, with the parent waiting for the files they held, the command took 10-15 s to stop). Now the
+    workers leave Ctrl-C to the parent, which stops them: exit 130 at once, no traceback, no process left."""
+    folder = tmp_path / "batch"
+    folder.mkdir()
+    for i in range(64):  # the pool hands each worker 8 of them at a time
+        (folder / f"t{i:02d}.json").symlink_to(big_input)
+    proc = subprocess.Popen([*CLI, "validate", str(folder), "--jobs", "2"], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, start_new_session=True)
+    sigterm = 1 << (signal.SIGTERM - 1)
+    wait_for(lambda: signal_mask(proc.pid, "SigCgt") & sigterm, proc, "the start-up handler")
+    time.sleep(1.5)  # the pool is up and each worker is inside a file
+    assert proc.poll() is None
+    os.killpg(proc.pid, signal.SIGINT)
+    sent = time.monotonic()
+    code, out, err = finish(proc)
+    assert code == 130, err[-2000:]
+    assert "Traceback" not in err, err[-2000:]
+    assert time.monotonic() - sent < 3, "not at once"
+    left = subprocess.run(["pgrep", "-g", str(proc.pid)], capture_output=True, text=True).stdout.split()
+    assert left == [], f"processes left behind: {left}"
+
+
 # ---------------------------------------------------------------------------------------- failing outputs
 # Each case prepares a folder, runs one command into it and records what it saw; the cases run three at a time
 # (a module fixture), each test asserts on its own record.
