@@ -380,7 +380,8 @@ def _rules_from_angles(light: Light, ah: np.ndarray, av: np.ndarray) -> tuple[np
     if light.use_full_intensity:
         inside_value = np.full(ah.shape, full)
     else:
-        with np.errstate(divide="ignore", invalid="ignore"):   # a or b of 0 has no inside sample to divide
+        # a or b of 0 has no inside sample to divide; a subnormal one overflows outside it (masked off below)
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             inside_value = minimum + (1.0 - np.maximum(ah / a, av / b)) * (full - minimum)
     intensity = np.where(inside, inside_value, outside.intensity)
     source = np.where(inside, np.uint8(SOURCE_PRIMARY), np.uint8(outside.source)).astype(np.uint8)
