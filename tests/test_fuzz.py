@@ -31,6 +31,7 @@ import os
 import random
 import sys
 import tempfile
+import warnings
 from collections import Counter
 from pathlib import Path
 
@@ -148,7 +149,7 @@ def _plausible(draw, name: str, old):
     if isinstance(old, bool):
         return not old
     if name in ("horizontal_width", "vertical_width"):
-        return draw(st.sampled_from([0.0, 1e-9, 0.1, 1.04, math.pi / 2, math.pi, 2 * math.pi, 3.0]) |
+        return draw(st.sampled_from([0.0, 5e-324, 1e-310, 1e-300, 1e-9, 0.1, 1.04, math.pi / 2, math.pi, 2 * math.pi, 3.0]) |
                     st.floats(0, 2 * math.pi))
     if name == "unit_vector":
         return _unit(draw)
@@ -359,7 +360,10 @@ def _evaluate_all(lights, rng: random.Random) -> None:
         for kind, values in (("angles", angles), ("positions", np.asarray(light.position) + offsets),
                              ("positions", np.asarray([light.position]))):
             try:
-                result = evaluate.evaluate_light(light, **{kind: values})
+                # A numpy RuntimeWarning (overflow, invalid) is arithmetic the kernel did not guard: an error here.
+                with warnings.catch_warnings():
+                    warnings.simplefilter("error", RuntimeWarning)
+                    result = evaluate.evaluate_light(light, **{kind: values})
             except SedrisLightError:
                 REACHED["evaluate-refused"] += 1
                 continue
@@ -491,3 +495,21 @@ def test_the_fuzzing_reaches_evaluation_and_export():
     assert REACHED["valid"] >= 20, REACHED
     assert REACHED["evaluated"] > 0 and REACHED["converted"] > 0 and REACHED["read-back"] > 0, REACHED
     assert REACHED["rejected"] > 0, REACHED
+
+
+@pytest.mark.parametrize("width", [5e-324, 1e-310, 1e-300])
+def test_subnormal_widths_evaluate_without_warnings(width):
+    """Found by the long run: a lobe width so small that |h| / (width / 2) overflows outside the lobe made numpy
+    warn (RuntimeWarning on stderr) although the masked-off value is never used."""
+    evaluate = pytest.importorskip("sedris_light.evaluate")
+    tree = copy.deepcopy(SAMPLE_TREES["pyramid-example-1"])
+    lobe = tree["objects"][0]["components"][1]["components"][0]["components"][0]
+    lobe["fields"]["horizontal_width"] = width
+    loaded = check_bytes(json.dumps(tree).encode(), "subnormal.json")
+    assert loaded.ok
+    (light,) = loaded.lights
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", RuntimeWarning)
+        result = evaluate.evaluate_light(light, angles=np.array([[0.0, 0.0], [0.177, 0.0], [1.2, 0.1]]))
+        observed = evaluate.evaluate_light(light, positions=np.array([[1.0, 0.5, 0.0], [1.0, 0.0, 0.0]]))
+    assert np.all(np.isfinite(result.intensity)) and np.all(np.isfinite(observed.intensity))
