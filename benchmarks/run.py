@@ -13,7 +13,9 @@ best of several runs (the machine is shared; other load only ever adds time):
               convert_sdf_time_ratio and convert_sdf_memory_ratio (bars <= 1.5);
 * ``parse``   benchmarks/parse_bench.py: parse_json_ratio (bar <= 3.0), parse_xml_ratio (bar <= 1.5);
 * ``methods`` benchmarks/methods.py: throughput and worst error of the evaluation methods, the Pareto front
-              (method_library_on_front: bar = 1), the IES grid steps; with a chart path, the chart.
+              (method_library_on_front: bar = 1), the IES grid steps; with a chart path, the chart;
+* ``batch``   benchmarks/batch_bench.py: files per second of ``sedris-light validate`` with --jobs 1 and 2
+              (1,000 sample files, 200 quick; no bar).
 
 A fresh process per area keeps one area's heap (10M-sample arrays, a 100,000-light model) from slowing the next.
 
@@ -55,7 +57,7 @@ BARS = {
 REQUIRED = ["eval_stream_ratio", "eval_inside_stream_ratio", "eval_python_speedup", "eval_max_abs_error",
             "convert_sdf_time_ratio", "convert_sdf_memory_ratio", "parse_json_ratio", "parse_xml_ratio"]
 _COMPARE = {">=": operator.ge, "<=": operator.le}
-SECTIONS = ("eval", "convert", "parse", "methods")
+SECTIONS = ("eval", "convert", "parse", "methods", "batch")
 
 
 def area(figure: str) -> str:
@@ -80,6 +82,7 @@ def commands(quick: bool, threads: int, chart: str | None) -> dict[str, list[str
         "convert": [py, str(HERE / "usd_bench.py"), "--lights", lights, "--repeat", "2" if quick else "3"],
         "parse": [py, str(HERE / "parse_bench.py"), "--lights", lights, "--repeat", "5"],
         "methods": methods,
+        "batch": [py, str(HERE / "batch_bench.py"), "--files", "200" if quick else "1000"],
     }
 
 
