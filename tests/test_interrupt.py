@@ -33,6 +33,8 @@ sys.path.insert(0, str(HERE / "hostile"))
 import generate  # noqa: E402  (tests/hostile/generate.py)
 
 LIGHTS = int(os.environ.get("SEDRIS_INTERRUPT_LIGHTS", "10000"))
+#: Generous bounds that grow with the input (a conversion takes ~0.6 ms a light here, several runs share the CPU).
+PATIENCE = 120.0 + LIGHTS / 100
 ORIGINAL = b"#usda 1.0\n(\n    doc = \"the output of an earlier run, which must survive\"\n)\n"
 SEED = generate.SEED_JSON
 CLI = [sys.executable, "-m", "sedris_light_cli.main"]
@@ -55,7 +57,7 @@ def start(*args, **kwargs) -> subprocess.Popen:
                             **kwargs)
 
 
-def wait_for(condition, proc: subprocess.Popen, what: str, timeout: float = 120.0) -> None:
+def wait_for(condition, proc: subprocess.Popen, what: str, timeout: float = PATIENCE) -> None:
     deadline = time.monotonic() + timeout
     while not condition():
         if proc.poll() is not None:
@@ -71,7 +73,7 @@ def writing(folder: Path):
     return lambda: any(p.name.startswith(".scene.usda.") for p in folder.iterdir())
 
 
-def finish(proc: subprocess.Popen, timeout: float = 120.0) -> tuple[int, str, str]:
+def finish(proc: subprocess.Popen, timeout: float = PATIENCE) -> tuple[int, str, str]:
     out, err = proc.communicate(timeout=timeout)
     return proc.returncode, out, err
 
@@ -122,7 +124,7 @@ def _scenario(big_input: Path, folder: Path, action: str, moment) -> Outcome:
         proc.send_signal(signal.SIGTERM)
     elif action == "kill":
         proc.kill()
-    code, out, err = finish(proc, timeout=300)
+    code, out, err = finish(proc, timeout=2 * PATIENCE)
     return Outcome(code, err, target.read_bytes(), strays(folder), was_writing)
 
 
