@@ -7,6 +7,15 @@ Each property runs to its share of the examples or to its first failure (Hypothe
 script prints the minimal input and goes on to the next property). At the end: how many inputs were tried, how
 many were valid and reached evaluation, export and the read-back, and every failure. Exit 1 if anything failed.
 Not a timed benchmark: it lives here because it is run on demand, not in CI.
+
+The record (issue 7; 2 CPUs):
+- 78,990 inputs in 425 s found three bugs, all fixed: ``"associations": null`` (any falsy non-list) on a
+  Colour_Index skipped the type check and the rule raised TypeError (exit 3); an XML attribute named ``:green``
+  was read by the fast target-parser path, whose lazy locator then re-parsed the file as a tree, which refused
+  it (an exception out of check_bytes); the same through ``validate`` was exit 3.
+- 200,000 inputs in 990 s after the fixes: no failure; numpy warned of an overflow for subnormal lobe widths
+  (harmless, masked off; fixed, and warnings now fail the check).
+- 60,000 inputs in 200 s on the final code, warnings as errors: no failure.
 """
 from __future__ import annotations
 
