@@ -321,7 +321,7 @@ class _Builder:
         if associations is not _EMPTY_LIST:  # not `if associations`: null, false, 0, "" and {} are wrong too
             if type(associations) is not list or any(type(a) is not str or not a for a in associations):
                 self.add("object-invalid", "associations must be a list of ids", f"{pointer}/associations")
-                associations, ok = _EMPTY_LIST, False
+                associations, ok = _MALFORMED, False
             elif associations and canonical != "Colour_Index":
                 self.add("association-count", f"{cls} takes no associations", pointer)
                 ok = False
@@ -496,7 +496,7 @@ def _inline_colour(b: _Builder, raw, pointer, fields, children, associations):
 
 def _colour_index(b: _Builder, raw, pointer, fields, children, associations):
     ok = _colour_mapping(b, pointer, fields.colour_mapping)
-    if len(associations) != 1:
+    if associations is not _MALFORMED and len(associations) != 1:  # a malformed list is reported already
         b.add("association-count", f"a Colour_Index is associated to exactly 1 Colour_Table_Group, this one to "
               f"{len(associations)}", pointer)
         ok = False
@@ -635,6 +635,7 @@ _SPECS: dict[str, _ClassSpec] = {name: _spec(name) for name in NODE_BY_CLASS}
 assert all(spec.model.__new__ is object.__new__ for spec in _SPECS.values())
 _EMPTY: dict = {}
 _EMPTY_LIST: list = []
+_MALFORMED: list = []  # stands for associations that are not a list of ids (reported once, as object-invalid)
 
 
 def _cardinality(least: int, most: int | None) -> str:
