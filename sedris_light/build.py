@@ -19,13 +19,11 @@ from pydantic import BaseModel, TypeAdapter, ValidationError
 
 from . import drm
 from .issues import Issue, make_issue
-from .model import (FIELDS_BY_CLASS, FORMAT, LIGHT_MAPPINGS, NODE_BY_CLASS, SRFS, ColourIndex,
+from .model import (FIELDS_BY_CLASS, FORMAT, LIGHT_MAPPINGS, MAX_NAME_LENGTH, NODE_BY_CLASS, SRFS, ColourIndex,
                     ColourTableGroup, LobeData, Point, PyramidDirectionalLight, ReferenceVector, Transmittal)
 
 #: Deepest object nesting accepted (real transmittals nest about ten levels; DRM aggregates add a few).
 MAX_DEPTH = 64
-#: Longest id or transmittal name accepted: they become prim names and appear in every message about them.
-MAX_NAME_LENGTH = 4096
 _OBJECT_MEMBERS = frozenset(("class", "id", "fields", "components", "associations"))
 _TRANSMITTAL_MEMBERS = frozenset(("format", "name", "srf", "objects"))
 _UNIT_TOLERANCE = 1e-4

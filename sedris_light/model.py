@@ -132,7 +132,9 @@ class ColourTableGroupFields(_Fields):
 # ---------------------------------------------------------------------------------------------------- objects
 
 _NODE_CONFIG = ConfigDict(extra="forbid", frozen=True, populate_by_name=True, strict=True)
-Id = Annotated[str, Field(min_length=1)]
+#: Longest id or name accepted (the checker reports longer ones as limit-exceeded).
+MAX_NAME_LENGTH = 4096
+Id = Annotated[str, Field(min_length=1, max_length=MAX_NAME_LENGTH)]
 
 
 class DRMObject(BaseModel):
@@ -333,7 +335,7 @@ class Transmittal(BaseModel):
     and inside DRM containers (in document order); the containers themselves are not kept."""
     model_config = ConfigDict(extra="forbid", frozen=True, strict=True)
     format: Literal["sedris-light/1"]
-    name: str = ""
+    name: Annotated[str, Field(max_length=MAX_NAME_LENGTH)] = ""
     srf: Srf = "LOCAL_SPACE_RECTANGULAR_3D"
     objects: _components(Point, ColourTableGroup) = []
 
