@@ -19,6 +19,7 @@ from pydantic import BaseModel, TypeAdapter, ValidationError
 
 from . import drm
 from .issues import Issue, make_issue
+from .issues import escape_token as _escape
 from .model import (FIELDS_BY_CLASS, FORMAT, LIGHT_MAPPINGS, MAX_NAME_LENGTH, NODE_BY_CLASS, SRFS, ColourIndex,
                     ColourTableGroup, LobeData, Point, PyramidDirectionalLight, ReferenceVector, Transmittal)
 
@@ -653,9 +654,6 @@ def _short(value: Any, limit: int = 60) -> str:
     text = repr(value)
     return text if len(text) <= limit else text[:limit - 1] + "…"
 
-
-def _escape(token: str) -> str:
-    return token.replace("~", "~0").replace("/", "~1")
 
 
 def build(tree: Any) -> BuildResult:

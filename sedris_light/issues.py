@@ -107,6 +107,18 @@ class Issue:
                 "pointer": self.pointer, "line": self.line, "column": self.column}
 
 
+def escape_token(token: str) -> str:
+    """One JSON pointer reference token (RFC 6901): ``~`` as ``~0``, ``/`` as ``~1``."""
+    return token.replace("~", "~0").replace("/", "~1")
+
+
+def pointer_tokens(pointer: str) -> list[str]:
+    """The reference tokens of a JSON pointer, unescaped (``""`` has none)."""
+    if not pointer:
+        return []
+    return [t.replace("~1", "/").replace("~0", "~") for t in pointer.split("/")[1:]]
+
+
 def make_issue(code: str, message: str, pointer: str, line: int | None = None,
                column: int | None = None) -> Issue:
     """An issue with the severity the registry gives its code (an unknown code is a bug, so KeyError)."""

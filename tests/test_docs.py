@@ -22,3 +22,12 @@ def test_library_never_imports_click_or_prints():
         source = path.read_text()
         assert "import click" not in source, path
         assert "print(" not in source, path
+
+
+def test_pointer_tokens_round_trip():
+    from sedris_light.issues import escape_token, pointer_tokens
+    keys = ["a/b", "~x", "~1", "plain", ""]
+    pointer = "".join("/" + escape_token(k) for k in keys)
+    assert pointer == "/a~1b/~0x/~01/plain/"
+    assert pointer_tokens(pointer) == keys
+    assert pointer_tokens("") == []

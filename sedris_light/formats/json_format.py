@@ -19,7 +19,8 @@ import re
 import sys
 from typing import Any
 
-from ..issues import Issue, make_issue
+from ..issues import Issue, make_issue, pointer_tokens
+from ..issues import escape_token as _escape
 from . import LineIndex, Location, RawDocument, ReadFailure, line_column
 
 _BOM = b"\xef\xbb\xbf"
@@ -242,7 +243,7 @@ class _LazyLocator:
         except (ValueError, RecursionError):
             return None, None
         offset = getattr(node, "start", None)
-        for token in _tokens(pointer):
+        for token in pointer_tokens(pointer):
             if isinstance(node, dict):
                 if token not in node:
                     break
@@ -258,12 +259,6 @@ class _LazyLocator:
             else:
                 break
         return self.line_column(offset) if offset is not None else (None, None)
-
-
-def _tokens(pointer: str) -> list[str]:
-    if not pointer:
-        return []
-    return [t.replace("~1", "/").replace("~0", "~") for t in pointer.split("/")[1:]]
 
 
 # -------------------------------------------------------------------------------------------- duplicates
@@ -294,7 +289,3 @@ def _collect_duplicates(node: Any, pointer: str, line_column: LineIndex, issues:
         elif isinstance(node, list):
             stack.extend((child, f"{pointer}/{i}") for i, child in enumerate(node))
     issues.sort(key=lambda i: (i.line or 0, i.column or 0))
-
-
-def _escape(token: str) -> str:
-    return token.replace("~", "~0").replace("/", "~1")

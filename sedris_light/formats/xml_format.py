@@ -16,7 +16,7 @@ from typing import Any
 
 from lxml import etree
 
-from ..issues import Issue, make_issue
+from ..issues import Issue, make_issue, pointer_tokens
 from . import RawDocument, ReadFailure
 from .json_format import decode_text
 
@@ -369,7 +369,7 @@ class _Locator:
 
     def __call__(self, pointer: str) -> tuple[int | None, int | None]:
         element = self.root
-        tokens = pointer.split("/")[1:] if pointer else []
+        tokens = pointer_tokens(pointer)
         i = 0
         while i < len(tokens):
             token = tokens[i]
