@@ -227,3 +227,24 @@ def test_reference_writer_gives_a_valid_stage(tmp_path):
     stage.GetRootLayer().Export(str(path))
     assert_valid(path)
 
+
+
+def test_placement_frame_agrees_with_the_evaluation_frame():
+    """The USD orientation uses a plain binary64 frame (fast for 100,000 lights); evaluation uses the correctly
+    rounded one. They must describe the same frame, to rounding, for any lobe the validator accepts."""
+    import numpy as np
+
+    from sedris_light import numerics
+    from sedris_light.usd import placement
+    rng = np.random.default_rng(11)
+    for _ in range(500):
+        direction = rng.normal(size=3)
+        direction /= np.linalg.norm(direction)
+        vertical = rng.normal(size=3)
+        vertical /= np.linalg.norm(vertical)
+        if np.linalg.norm(np.cross(direction, vertical)) < 1e-3:
+            continue
+        f, r, u = placement.light_frame(tuple(direction), tuple(vertical))
+        r2, u2, f2 = numerics.light_frame(tuple(direction), tuple(vertical))
+        for ours, exact in ((f, f2), (r, r2), (u, u2)):
+            np.testing.assert_allclose(ours, exact, rtol=0, atol=1e-12)
