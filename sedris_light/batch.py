@@ -7,10 +7,12 @@ and only results travel back — issues, never models — so each worker holds o
 """
 from __future__ import annotations
 
+import contextlib
 import glob
 import os
+import threading
 import traceback
-from concurrent.futures import Executor, ProcessPoolExecutor
+from concurrent.futures import Executor, InvalidStateError, ProcessPoolExecutor
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Iterable, Sequence
@@ -168,15 +170,35 @@ def run_batch(items: Sequence[BatchInput], options: ValidateOptions, *, jobs: in
     except KeyboardInterrupt:
         if own:  # Ctrl-C: stop the workers now, not after the files they hold (that took up to 15 s)
             workers = getattr(pool, "_processes", None) or {}  # pid -> Process (no public way before 3.14)
-            for process in list(workers.values()):
-                process.terminate()
-            pool.shutdown(wait=False, cancel_futures=True)
+            with _cancelled_futures_quiet():
+                for process in list(workers.values()):
+                    process.terminate()
+                pool.shutdown(wait=True, cancel_futures=True)
             own = False
         raise
     finally:
         if own:
             pool.shutdown(wait=True, cancel_futures=True)
     return report
+
+
+@contextlib.contextmanager
+def _cancelled_futures_quiet():
+    """While a broken pool is shut down, drop the InvalidStateError its manager thread may raise.
+
+    With the workers gone, the manager fails every pending future; on Python 3.11 failing one that pool.map had
+    already cancelled raises InvalidStateError in that thread, which would print a traceback (a few runs in ten).
+    """
+    previous = threading.excepthook
+
+    def hook(args):
+        if not isinstance(args.exc_value, InvalidStateError):
+            previous(args)
+    threading.excepthook = hook
+    try:
+        yield
+    finally:
+        threading.excepthook = previous
 
 
 def _collect(report: Report, results: Iterable[FileResult], progress) -> None:
