@@ -37,7 +37,7 @@ class Light:
     id: str | None
     pointer: str                      # JSON pointer of the Point in its transmittal
     position: Vec3                    # in the transmittal's SRF (metres)
-    directional_class: str            # "Pyramid_Directional_Light" or "Light_Rendering_Properties"
+    directional_class: str            # the directional behaviour's class, or "Light_Rendering_Properties"
     lobe: Lobe | None
     use_full_intensity: bool
     minimum_colour_intensity: float
@@ -50,6 +50,12 @@ class Light:
     random_area_light: bool = False
     active_light_value: bool = False
     candela_value: float = 0.0
+    # Cone_Directional_Light only (DRM defaults otherwise)
+    has_plane: bool = False
+    plane_angular_offset: float = 0.0
+    # Blend_Directional_Light only
+    upper_plane_angular_offset: float = 0.0
+    lower_plane_angular_offset: float = 0.0
 
     @property
     def source_id(self) -> str:

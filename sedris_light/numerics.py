@@ -61,7 +61,8 @@ from .lights import Light
 SOURCE_NONE = 0
 SOURCE_PRIMARY = 1
 SOURCE_SECONDARY = 2
-SOURCE_NAMES = ("none", "primary", "secondary")
+SOURCE_BLEND = 3          # a Blend_Directional_Light's blend section: a mix of primary and secondary
+SOURCE_NAMES = ("none", "primary", "secondary", "blend")
 
 #: Samples per block that the kernel classifies in one vectorised pass before it revisits the block's inside
 #: samples; the block's inputs and outputs (33 bytes a sample) then are still in L2 cache for the second pass.
