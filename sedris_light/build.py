@@ -11,49 +11,21 @@ the Point, an association at ``…/associations/<i>``, a duplicate id at the sec
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from typing import Any
 
 from pydantic import BaseModel, TypeAdapter, ValidationError
 
-from . import drm
+from . import model as description
 from .issues import Issue, make_issue
 from .issues import escape_token as _escape
-from .model import (FIELDS_BY_CLASS, FORMAT, LIGHT_MAPPINGS, MAX_NAME_LENGTH, NODE_BY_CLASS, SRFS, ColourIndex,
-                    ColourTableGroup, LobeData, Point, PyramidDirectionalLight, ReferenceVector, Transmittal)
+from .model import FIELDS_BY_CLASS, FORMAT, MAX_NAME_LENGTH, NODE_BY_CLASS, SRFS, ColourTableGroup, Transmittal
 
 #: Deepest object nesting accepted (real transmittals nest about ten levels; DRM aggregates add a few).
 MAX_DEPTH = 64
 _OBJECT_MEMBERS = frozenset(("class", "id", "fields", "components", "associations"))
 _TRANSMITTAL_MEMBERS = frozenset(("format", "name", "srf", "objects"))
-_UNIT_TOLERANCE = 1e-4
-_PARALLEL_ERROR = 1e-9
-_PARALLEL_WARNING = 1e-3
-_COLOUR_DATA = ("Ambient_Colour", "Diffuse_Colour", "Emissive_Colour", "Specular_Colour")
-
-# Components each modelled class may hold: class -> (least, most); None means no upper bound.
-_CHILDREN: dict[str, dict[str, tuple[int, int | None]]] = {
-    "Point": {"Location_3D": (1, 1), "Light_Rendering_Properties": (0, 1), "Colour_Index": (0, None),
-              "Inline_Colour": (0, None)},
-    "Location_3D": {},
-    # The directional count is the Homogeneous-LRP rule, checked with its own code below.
-    "Light_Rendering_Properties": {"Pyramid_Directional_Light": (0, None)},
-    "Pyramid_Directional_Light": {"Lobe_Data": (1, 1), "Location_3D": (0, 1)},
-    "Lobe_Data": {"Reference_Vector": (2, 2)},
-    "Reference_Vector": {"Location_3D": (0, 1)},
-    "Colour_Index": {},
-    "Inline_Colour": {"Primitive_Colour": (1, 1)},
-    "Primitive_Colour": {name: (0, 1) for name in _COLOUR_DATA},
-    **{name: {} for name in _COLOUR_DATA},
-    "Colour_Table_Group": {"Colour_Table": (1, None)},
-    "Colour_Table": {"Primitive_Colour": (1, None)},
-}
-_TOP_LEVEL = ("Point", "Colour_Table_Group")
-
-
-def _canonical(name: str) -> str:
-    return "Location_3D" if name in drm.LOCATION_CLASSES else name
+_TOP_LEVEL = frozenset(description.TOP_LEVEL)
 
 
 def _validator(model: Any):
@@ -67,23 +39,12 @@ _VALIDATORS = {name: _validator(model) for name, model in FIELDS_BY_CLASS.items(
 _RANGE_ERRORS = frozenset(("finite_number", "greater_than_equal", "less_than_equal", "greater_than", "less_than"))
 
 
-# A model instance is its four slots, set through BaseModel's own slot descriptors (what object.__setattr__ would
-# look up on every call); no model class defines __new__, so object.__new__ is its constructor.
 _new = object.__new__
 _set_dict = BaseModel.__dict__["__dict__"].__set__
 _set_fields_set = BaseModel.__dict__["__pydantic_fields_set__"].__set__
 _set_extra = BaseModel.__dict__["__pydantic_extra__"].__set__
 _set_private = BaseModel.__dict__["__pydantic_private__"].__set__
-
-
-def _construct(model: type, values: dict, private: dict | None = None):
-    """A model instance from values that are already valid (pydantic's own model_construct is 3x slower)."""
-    obj = _new(model)
-    _set_dict(obj, values)
-    _set_fields_set(obj, set(values))
-    _set_extra(obj, None)
-    _set_private(obj, private)
-    return obj
+_construct = description.construct
 
 
 @dataclass
@@ -117,7 +78,6 @@ class _Builder:
     warned: set[str] = field(default_factory=set)
     members: int = 0
     top: list[Any] = field(default_factory=list)
-    pyramid_pointers: dict[int, str] = field(default_factory=dict)  # id(node) -> pointer, for Point rules
 
     def add(self, code: str, message: str, pointer: str) -> None:
         self.issues.append(make_issue(code, message, pointer))
@@ -166,9 +126,9 @@ class _Builder:
         if cls in _TOP_LEVEL:
             if node is not None:
                 self.top.append(node)
-        elif cls is not None and drm.classify(cls) == "modelled" and at_top:
-            self.add("component-unexpected", f"{cls} cannot stand at the top level (only Point, Colour_Table_Group "
-                     "and DRM containers can)", pointer)
+        elif cls is not None and description.classify(cls) == "modelled" and at_top:
+            self.add("component-unexpected", f"{cls} cannot stand at the top level (only "
+                     f"{', '.join(description.TOP_LEVEL)} and DRM containers can)", pointer)
 
     # ------------------------------------------------------------------ one object
 
@@ -198,9 +158,9 @@ class _Builder:
             if key not in _OBJECT_MEMBERS:
                 self.add("object-invalid", f"unknown member {_short(key)} (an object has class, id, fields, "
                          "components, associations)", f"{pointer}/{_escape(key)}")
-        kind = drm.classify(cls)
+        kind = description.classify(cls)
         if kind == "unknown":
-            hint = drm.suggest(cls)
+            hint = description.suggest_class(cls)
             self.add("class-unknown", f"{_short(cls)} is not a DRM 4.1 class" +
                      (f"; did you mean {hint}?" if hint else ""), pointer)
             return None, None
@@ -209,7 +169,7 @@ class _Builder:
             return spec.canonical, self.modelled(raw, pointer, depth, cls, spec, members_ok=False)
         self.register_id(raw, pointer, cls)
         if kind == "not-supported" and parent == "Light_Rendering_Properties":
-            self.add("class-not-supported", f"{cls} is not supported yet; skipping it would export a wrong light",
+            self.add("class-not-supported", f"{cls} is not modelled yet; skipping it would export a wrong light",
                      pointer)
             return cls, None
         if cls not in self.warned:
@@ -321,11 +281,18 @@ class _Builder:
             if type(associations) is not list or any(type(a) is not str or not a for a in associations):
                 self.add("object-invalid", "associations must be a list of ids", f"{pointer}/associations")
                 associations, ok = _MALFORMED, False
-            elif associations and canonical != "Colour_Index":
+            elif associations and spec.associated_to is None:
                 self.add("association-count", f"{cls} takes no associations", pointer)
                 ok = False
-        if spec.rule is not None and fields is not None:
-            outcome = spec.rule(self, raw, pointer, fields, children, associations)
+        if spec.associated_to is not None and associations is not _MALFORMED:
+            if len(associations) != 1:
+                self.add("association-count", f"a {cls} is associated to exactly 1 {spec.associated_to}, this one "
+                         f"to {len(associations)}", pointer)
+                ok = False
+            if fields is not None:
+                self.pending.append(_PendingIndex(pointer, associations, getattr(fields, "index", None)))
+        if fields is not None:
+            outcome = spec.model.check(self.add, pointer, fields, children)
             if outcome is False:
                 ok = False
             elif outcome is not None:
@@ -337,12 +304,7 @@ class _Builder:
                          "components": nodes})
         _set_fields_set(node, spec.fields_set)
         _set_extra(node, None)
-        if canonical == "Point":
-            _set_private(node, {"_pointer": pointer})
-        else:
-            _set_private(node, None)
-            if canonical == "Pyramid_Directional_Light":
-                self.pyramid_pointers[id(node)] = pointer
+        _set_private(node, {"_pointer": pointer} if spec.has_pointer else None)
         if "id" in raw:
             self.ids[raw["id"]].node = node
         return node
@@ -393,206 +355,6 @@ class _Builder:
                                  f"{_short(ref)}", f"{pending.pointer}/fields/index")
 
 
-# ---------------------------------------------------------------------------------------------------- rules
-# Each rule sees an object whose own fields are valid, with its children; it returns False when the object is
-# invalid, or replacement fields, or None.
-
-def _reference_vector(b: _Builder, raw, pointer, fields, children, associations):
-    x, y, z = fields.unit_vector
-    length = math.sqrt(x * x + y * y + z * z)
-    if not abs(length - 1.0) <= _UNIT_TOLERANCE:
-        b.add("vector-not-unit", f"unit_vector has length {length!r}; it must be 1 within {_UNIT_TOLERANCE}",
-              f"{pointer}/fields/unit_vector")
-        return False
-    ux, uy, uz = x / length, y / length, z / length
-    if ux == x and uy == y and uz == z:
-        return None  # already unit to the last bit (a quotient keeps its dividend's sign, -0.0 included)
-    return _construct(type(fields), {"vector_type": fields.vector_type, "unit_vector": [ux, uy, uz]})
-
-
-def _lobe_data(b: _Builder, raw, pointer, fields, children, associations):
-    if fields.horizontal_width == 0.0 or fields.vertical_width == 0.0:
-        for name in ("horizontal_width", "vertical_width"):
-            if getattr(fields, name) == 0.0:
-                b.add("lobe-width-zero", f"{name} is 0: DRM 4.1 reads it as an empty lobe (DRM 4.0 read 0 as "
-                      "unbounded)", f"{pointer}/fields/{name}")
-    # A Lobe_Data's children are its Reference_Vectors (the only class it may hold).
-    if len(children) != 2:
-        return None
-    first, second = children[0][1], children[1][1]
-    if first is None or second is None:
-        return None
-    first, second = first.fields, second.fields
-    if first.vector_type == "SE_REFVEC_LIGHT_DIRECTION" and second.vector_type == "SE_REFVEC_VERTICAL_AXIS":
-        f, u = first.unit_vector, second.unit_vector
-    elif first.vector_type == "SE_REFVEC_VERTICAL_AXIS" and second.vector_type == "SE_REFVEC_LIGHT_DIRECTION":
-        f, u = second.unit_vector, first.unit_vector
-    else:
-        types = sorted((first.vector_type, second.vector_type))
-        b.add("lobe-vectors", "Lobe_Data must hold one SE_REFVEC_LIGHT_DIRECTION and one SE_REFVEC_VERTICAL_AXIS "
-              f"Reference_Vector, it holds {', '.join(types)}", pointer)
-        return False
-    angle = _angle_between(f, u)
-    off_parallel = min(angle, math.pi - angle)
-    if off_parallel < _PARALLEL_ERROR:
-        b.add("lobe-vectors-parallel", f"LIGHT_DIRECTION and VERTICAL_AXIS are {off_parallel:.3g} rad from "
-              "parallel: no frame exists", pointer)
-        return False
-    if off_parallel < _PARALLEL_WARNING:
-        b.add("lobe-ill-conditioned", f"LIGHT_DIRECTION and VERTICAL_AXIS are {off_parallel:.3g} rad from "
-              "parallel: the lobe's roll is ill-conditioned", pointer)
-    return None
-
-
-def _angle_between(a, c) -> float:
-    # atan2 of |a x c| and a . c keeps its digits near 0 and near pi, where acos of the dot product loses them.
-    a0, a1, a2 = a
-    c0, c1, c2 = c
-    x, y, z = a1 * c2 - a2 * c1, a2 * c0 - a0 * c2, a0 * c1 - a1 * c0
-    return math.atan2(math.sqrt(x * x + y * y + z * z), a0 * c0 + a1 * c1 + a2 * c2)
-
-
-def _light_rendering_properties(b: _Builder, raw, pointer, fields, children, associations):
-    if len(children) < 2:
-        return None
-    directional = [cls for cls, _, _ in children if cls in drm.DIRECTIONAL]
-    if len(directional) > 1:
-        b.add("lrp-multiple-directional", "a Light_Rendering_Properties holds at most one directional behaviour, "
-              f"this one holds {len(directional)} ({', '.join(directional)})", pointer)
-        return False
-    return None
-
-
-def _primitive_colour(b: _Builder, raw, pointer, fields, children, associations):
-    for cls, _, _ in children:
-        if cls in _COLOUR_DATA:
-            return None
-    b.add("primitive-colour-empty", "a Primitive_Colour needs at least one of Ambient_Colour, Diffuse_Colour, "
-          "Emissive_Colour, Specular_Colour", pointer)
-    return False
-
-
-def _colour_mapping(b: _Builder, pointer: str, mapping: list[str]) -> bool:
-    if len(mapping) == 1:
-        return True  # one member: neither repeated nor combined
-    where = f"{pointer}/fields/colour_mapping"
-    if not mapping:
-        b.add("colour-mapping-empty", "colour_mapping must not be empty", where)
-        return False
-    if len(set(mapping)) != len(mapping):
-        b.add("field-type", "colour_mapping is a set: a member appears twice", where)
-        return False
-    if len(mapping) > 1 and any(m in LIGHT_MAPPINGS for m in mapping):
-        b.add("colour-mapping-combined", "a light colour mapping (Primary_/Secondary_Light_Rendering_Behaviour) "
-              "cannot be combined with other members", where)
-        return False
-    return True
-
-
-def _inline_colour(b: _Builder, raw, pointer, fields, children, associations):
-    return None if _colour_mapping(b, pointer, fields.colour_mapping) else False
-
-
-def _colour_index(b: _Builder, raw, pointer, fields, children, associations):
-    ok = _colour_mapping(b, pointer, fields.colour_mapping)
-    if associations is not _MALFORMED and len(associations) != 1:  # a malformed list is reported already
-        b.add("association-count", f"a Colour_Index is associated to exactly 1 Colour_Table_Group, this one to "
-              f"{len(associations)}", pointer)
-        ok = False
-    b.pending.append(_PendingIndex(pointer, associations, fields.index))
-    return None if ok else False
-
-
-def _colour_table_group(b: _Builder, raw, pointer, fields, children, associations):
-    tables = [(node, child_pointer) for cls, node, child_pointer in children if cls == "Colour_Table"]
-    ok = True
-    if fields.primary_table_index > len(tables):
-        b.add("colour-table-primary", f"primary_table_index {fields.primary_table_index} is beyond the "
-              f"{len(tables)} Colour_Table(s) of the group", f"{pointer}/fields/primary_table_index")
-        ok = False
-    for table, table_pointer in tables:
-        if table is not None and len(table.entries) != fields.table_size:
-            b.add("colour-table-size", f"a Colour_Table of this group must hold table_size = {fields.table_size} "
-                  f"Primitive_Colour, this one holds {len(table.entries)}", table_pointer)
-            ok = False
-    return None if ok else False
-
-
-def _point(b: _Builder, raw, pointer, fields, children, associations):
-    lrp = None
-    has_lrp = False
-    colours = []
-    for cls, node, child_pointer in children:
-        if cls == "Colour_Index" or cls == "Inline_Colour":
-            if node is None:
-                return False  # a colour with its own error: rules across the colours would only echo it
-            colours.append((node, child_pointer))
-        elif cls == "Light_Rendering_Properties" and not has_lrp:
-            lrp, has_lrp = node, True
-    if not has_lrp:
-        for node, child_pointer in colours:
-            if any(m in LIGHT_MAPPINGS for m in node.fields.colour_mapping):
-                b.add("colour-mapping-not-light", "a light colour mapping on a Point without "
-                      "Light_Rendering_Properties", f"{child_pointer}/fields/colour_mapping")
-                return False
-        b.add("point-not-light", "this Point has no Light_Rendering_Properties, so it is not a light", pointer)
-        return None
-    primaries = []
-    secondaries = []
-    for colour in colours:
-        mapping = colour[0].fields.colour_mapping
-        if mapping == _PRIMARY_ONLY:
-            primaries.append(colour)
-        elif mapping == _SECONDARY_ONLY:
-            secondaries.append(colour)
-    ok = True
-    if not primaries:
-        b.add("colour-primary-missing", "this light has no colour with colour_mapping "
-              "[Primary_Light_Rendering_Behaviour]", pointer)
-        ok = False
-    elif len(primaries) > 1:
-        b.add("colour-primary-multiple", f"this light has {len(primaries)} primary colours; it takes one", pointer)
-        ok = False
-    if len(secondaries) > 1:
-        b.add("colour-secondary-multiple", f"this light has {len(secondaries)} secondary colours; it takes at most "
-              "one", pointer)
-        ok = False
-    if not ok or lrp is None:
-        return None if ok else False
-    pyramid = None
-    for component in lrp.components:   # lrp.pyramid, without a generator
-        if isinstance(component, PyramidDirectionalLight):
-            pyramid = component
-            break
-    if pyramid is not None:
-        primary = primaries[0][0]
-        full = primary.fields.intensity_level if isinstance(primary, ColourIndex) else 1.0
-        minimum = pyramid.fields.minimum_colour_intensity
-        if minimum > full:
-            b.add("minimum-above-full", f"minimum_colour_intensity {minimum!r} is above the primary full intensity "
-                  f"{full!r}: the intensity rises away from the axis",
-                  f"{b.pyramid_pointers[id(pyramid)]}/fields/minimum_colour_intensity")
-        if secondaries and pyramid.fields.invisible_behind and _bidirectional(pyramid.lobe.fields):
-            b.add("bidirectional-recipe", "the DRM's bi-directional recipe (widths π, invisible_behind, a secondary "
-                  "colour): the secondary colour can never be seen", pointer)
-    return None
-
-
-def _bidirectional(lobe) -> bool:
-    return abs(lobe.horizontal_width - math.pi) <= 1e-9 and abs(lobe.vertical_width - math.pi) <= 1e-9
-
-
-_PRIMARY_ONLY = ["Primary_Light_Rendering_Behaviour"]
-_SECONDARY_ONLY = ["Secondary_Light_Rendering_Behaviour"]
-
-_RULES_BY_CLASS = {
-    "Reference_Vector": _reference_vector, "Lobe_Data": _lobe_data,
-    "Light_Rendering_Properties": _light_rendering_properties, "Primitive_Colour": _primitive_colour,
-    "Inline_Colour": _inline_colour, "Colour_Index": _colour_index, "Colour_Table_Group": _colour_table_group,
-    "Point": _point,
-}
-
-
 @dataclass(frozen=True)
 class _ClassSpec:
     """What the walk needs to know of one modelled class, computed once."""
@@ -601,7 +363,8 @@ class _ClassSpec:
     validate: Any
     allowed: frozenset[str]
     bounds: tuple[tuple[str, int, int | None], ...]
-    rule: Any
+    associated_to: str | None
+    has_pointer: bool          # the node keeps its JSON pointer (Points, behaviours, sources: for later rules)
     srf: str | None            # the only SRF this class may appear in (the concrete locations)
     fields_set: set[str]
     required: tuple[tuple[str, int, int | None], ...]   # the bounds a leaf (no components) can fail
@@ -616,15 +379,16 @@ def _defaults(validate) -> Any:
 
 
 def _spec(name: str) -> _ClassSpec:
-    canonical = _canonical(name)
-    children = _CHILDREN[canonical]
-    # A Light_Rendering_Properties counts the unsupported directional behaviours too (Homogeneous LRP rule).
-    allowed = frozenset(children) | (frozenset(drm.NOT_SUPPORTED) if canonical == "Light_Rendering_Properties"
-                                     else frozenset())
-    return _ClassSpec(canonical, NODE_BY_CLASS[name], _VALIDATORS[name], allowed,
+    model = NODE_BY_CLASS[name]
+    children = model.COMPONENTS
+    # A Light_Rendering_Properties counts the behaviours not modelled yet too: they are errors there.
+    allowed = frozenset(children) | (frozenset(description.NOT_SUPPORTED)
+                                     if model is description.LightRenderingProperties else frozenset())
+    return _ClassSpec(model.drm_class, model, _VALIDATORS[name], allowed,
                       tuple((c, least, most) for c, (least, most) in children.items()
                             if least > 0 or most is not None),
-                      _RULES_BY_CLASS.get(canonical), drm.LOCATION_SRF.get(name),
+                      model.ASSOCIATED_TO, "_pointer" in model.__private_attributes__,
+                      description.LOCATION_SRF.get(name),
                       {"id", "associations", "class_", "fields", "components"},
                       tuple((c, least, most) for c, (least, most) in children.items() if least > 0),
                       _defaults(_VALIDATORS[name]))

@@ -132,81 +132,8 @@ def read_samples_csv(path: str | os.PathLike) -> tuple[str, np.ndarray]:
     return kind, np.array(rows, dtype=np.float64).reshape(len(rows), columns)
 
 
-@dataclass(frozen=True)
-class Samples:
-    """What one light shows at each sample: arrays of one length, plus the light's colours for the RGB lookups.
-
-    ``h``, ``v``: radians (NaN where there is no angle: an omnidirectional light's observer samples);
-    ``intensity``: float64; ``source``: uint8 codes of :mod:`sedris_light.numerics` (0 none, 1 primary,
-    2 secondary).
-    """
-    h: np.ndarray
-    v: np.ndarray
-    intensity: np.ndarray
-    source: np.ndarray
-    primary_rgb: Vec3
-    secondary_rgb: Vec3 | None
-
-    def __len__(self) -> int:
-        return int(self.intensity.shape[0])
-
-    @property
-    def visible(self) -> np.ndarray:
-        """True where the sample shows a colour (SPEC 6: ``visible`` iff the colour is not none)."""
-        return self.source != numerics.SOURCE_NONE
-
-    def colour(self, k: int) -> str:
-        """``"primary"``, ``"secondary"`` or ``"none"`` for sample k."""
-        return numerics.SOURCE_NAMES[int(self.source[k])]
-
-    def rgb(self, k: int) -> Vec3 | None:
-        """The RGB of sample k's colour before any intensity, or None when it shows no colour."""
-        return (None, self.primary_rgb, self.secondary_rgb)[int(self.source[k])]
-
-
-#: Fewer observer samples than this are evaluated by the plain-numpy path: importing numba and loading its compiled
-#: kernel costs a second or two per process, more than numpy spends on tens of thousands of samples. Both paths give
-#: the same answers (the tests hold them to each other; they may differ in the last ulp of an intensity).
-COMPILED_MIN_SAMPLES = 50_000
-
-
-def evaluate_light(light: Light, *, positions=None, angles=None) -> Samples:
-    """Evaluate one light at observer positions (N x 3) or at plane-angle pairs (N x 2): give exactly one.
-
-    Raises :class:`EvaluationError` for a sample with no answer (an observer at the light, a non-finite coordinate,
-    an angle pair that is no direction), naming the sample (``sample_index``, counting from 0).
-    """
-    if (positions is None) == (angles is None):
-        raise EvaluationError("give either observer positions or plane-angle pairs")
-    if positions is not None:
-        points = _as_matrix(positions, 3, "observer positions")
-        h, v = numerics.plane_angles(light, points)
-        if len(points) >= COMPILED_MIN_SAMPLES:
-            intensity, source = numerics.observer_intensity(light, points)
-        else:
-            intensity, source = numerics.observer_intensity_numpy(light, points)
-    else:
-        pairs = _as_matrix(angles, 2, "plane-angle pairs")
-        h, v = pairs[:, 0].copy(), pairs[:, 1].copy()
-        intensity, source = numerics.angle_intensity(light, h, v)
-    secondary = light.secondary.rgb if light.secondary is not None else None
-    return Samples(h=h, v=v, intensity=intensity, source=source, primary_rgb=light.primary.rgb,
-                   secondary_rgb=secondary)
-
-
-def _as_matrix(values, columns: int, what: str) -> np.ndarray:
-    matrix = np.asarray(values, dtype=np.float64)
-    if matrix.ndim == 1 and matrix.size == 0:
-        matrix = matrix.reshape(0, columns)
-    if matrix.ndim != 2 or matrix.shape[1] != columns:
-        raise EvaluationError(f"{what} must be an N x {columns} array, not of shape {matrix.shape}")
-    finite = np.isfinite(matrix).all(axis=1)
-    if not finite.all():
-        k = int(np.flatnonzero(~finite)[0])
-        err = EvaluationError(f"sample {k} (counting from 0) has a value that is not a finite number")
-        err.sample_index = k
-        raise err
-    return matrix
+# The evaluation itself lives in sedris_light.evaluation; re-exported for the I/O below and its callers.
+from .evaluation import COMPILED_MIN_SAMPLES, Samples, evaluate_light  # noqa: E402,F401
 
 
 def _float_or_none(value) -> float | None:

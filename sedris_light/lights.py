@@ -28,11 +28,54 @@ class Lobe:
 
 
 @dataclass(frozen=True, slots=True)
+class Flashing:
+    """On for ``duration`` of every ``period`` seconds, from ``delay`` on."""
+    period: float
+    delay: float
+    duration: float
+
+
+@dataclass(frozen=True, slots=True)
+class Strobing:
+    """On for half of every ``period`` seconds, from ``delay`` on; a period of 0 is always on."""
+    period: float
+    delay: float
+
+
+@dataclass(frozen=True, slots=True)
+class Moving:
+    """Moves at ``speed`` m/s along ``direction`` (normalised on read) from ``delay`` on."""
+    speed: float
+    delay: float
+    direction: Vec3
+
+
+@dataclass(frozen=True, slots=True)
+class Source:
+    """A light source's own values (Infinite_Light, Positional_Light, Spot_Light): real emitters."""
+    ambient: Vec3
+    diffuse: Vec3
+    specular: Vec3
+    apply_to_children: bool = False
+    override_positional_lights: bool = False
+    override_infinite_lights: bool = False
+    radius: float = 0.0
+    #: (constant, linear, quadratic) factors a, b, c of 1/(a + b·d + c·d²); an Infinite_Light has none.
+    attenuation: tuple[float, float, float] = (1.0, 0.0, 0.0)
+    horizontal_drop_off_rate: float = 0.0
+    vertical_drop_off_rate: float = 0.0
+    #: An Infinite_Light's LIGHT_DIRECTION (normalised on read); None for the others.
+    direction: Vec3 | None = None
+
+
+@dataclass(frozen=True, slots=True)
 class Light:
     """One light point.
 
     ``lobe`` is None for an omnidirectional light (a Light_Rendering_Properties without a directional behaviour);
-    then the pyramid fields keep their DRM defaults and are not used.
+    then the behaviour's fields keep their DRM defaults and are not used. A light source (``source`` not None) is
+    a record of the same shape: ``directional_class`` is its class, ``primary`` its diffuse colour at 1.0, and
+    ``lobe`` a Spot_Light's lobe.
     """
     id: str | None
     pointer: str                      # JSON pointer of the Point in its transmittal
@@ -56,8 +99,24 @@ class Light:
     # Blend_Directional_Light only
     upper_plane_angular_offset: float = 0.0
     lower_plane_angular_offset: float = 0.0
+    # Time behaviours (absent: None / False)
+    flashing: Flashing | None = None
+    strobing: Strobing | None = None
+    rotating_period: float | None = None
+    moving: Moving | None = None
+    twinkling: bool = False
+    source: Source | None = None
+
+    @property
+    def is_source(self) -> bool:
+        return self.source is not None
+
+    @property
+    def has_time_behaviour(self) -> bool:
+        return (self.flashing is not None or self.strobing is not None or self.rotating_period is not None
+                or self.moving is not None)
 
     @property
     def source_id(self) -> str:
-        """The Point's id, or its pointer when it has none (SPEC 5, ``sedris:sourceId``)."""
+        """The object's id, or its pointer when it has none (``sedris:sourceId``)."""
         return self.id if self.id is not None else self.pointer

@@ -1,25 +1,31 @@
-"""The pydantic model of a ``sedris-light/1`` transmittal: the classes of SPEC 3 and the transmittal, no more.
+"""The class description: every DRM class sedris-light models, each described once, here.
 
-Each modelled DRM class has two models:
+Each modelled DRM class has two pydantic models:
 
 * ``<Class>Fields`` — its field values, typed and range-checked (strict: no ``"yes"`` for true, no ``1.0`` for an
-  integer, no NaN or infinity), with the DRM defaults where a field may be omitted;
+  integer, no NaN or infinity), with the DRM defaults where a field may be omitted; a :class:`Unit` in a field's
+  metadata names its unit for messages and docs;
 * ``<Class>`` — the object as the file holds it: ``class``, optional ``id``, ``fields``, ordered ``components`` and
-  ``associations``.
+  ``associations``. Its class variables describe the rest: ``COMPONENTS`` (which classes it may hold and how many),
+  ``TOP_LEVEL`` (whether it may stand at the top of a transmittal or inside a DRM container), ``ASSOCIATED_TO``
+  (the class it must be associated to, if any) and ``check`` (the rules local to the class: they see the object's
+  valid fields and its checked components).
 
-The reader (:mod:`sedris_light.build`) validates each object's fields with its ``Fields`` model and checks structure
-and rules itself, in one pass; it then constructs the node models without validating them a second time. The
-JSON Schema in ``schemas/`` is generated from these models (:func:`json_schema`), so the schema and the reader
-cannot disagree about names, types, ranges or enumerants.
+Everything else is derived from these classes: the checker (:mod:`sedris_light.build`), the JSON Schema
+(:func:`json_schema`), the XSD (``schemas/make_xsd.py``), :data:`MODELLED` and the docs' class tables. Adding a class
+is one entry here (plus its evaluation and its USD mapping).
 """
 from __future__ import annotations
 
 import math
-from typing import Annotated, Any, ClassVar, Literal, Union
+from dataclasses import dataclass
+from typing import Annotated, Any, Callable, ClassVar, Literal, Union, get_type_hints
 
-from pydantic import BaseModel, ConfigDict, Discriminator, Field, PrivateAttr, Tag
+from pydantic import AfterValidator, BaseModel, ConfigDict, Discriminator, Field, PrivateAttr, Tag
 
-from .drm import not_modelled_names
+from functools import lru_cache
+
+from .drm import drm_class_names, nearest
 
 FORMAT = "sedris-light/1"
 SRFS = ("LOCAL_SPACE_RECTANGULAR_3D", "GEOCENTRIC_3D")
@@ -27,11 +33,26 @@ Srf = Literal["LOCAL_SPACE_RECTANGULAR_3D", "GEOCENTRIC_3D"]
 
 _FIELDS_CONFIG = ConfigDict(strict=True, extra="forbid", allow_inf_nan=False, frozen=True)
 
+
+@dataclass(frozen=True)
+class Unit:
+    """A field's unit, for messages (``must be within [0, 2π] rad``) and docs."""
+    symbol: str
+
+
+RAD, SECONDS, METRES, METRES_PER_SECOND = Unit("rad"), Unit("s"), Unit("m"), Unit("m/s")
+
 Real = Annotated[float, Field(allow_inf_nan=False)]
 NonNegative = Annotated[float, Field(ge=0.0, allow_inf_nan=False)]
 UnitInterval = Annotated[float, Field(ge=0.0, le=1.0, allow_inf_nan=False)]
 Width = Annotated[float, Field(ge=0.0, le=2.0 * math.pi, allow_inf_nan=False,
-                               description="Full lobe width in radians, [0, 2π] (DRM 4.1)")]
+                               description="Full lobe width in radians, [0, 2π] (DRM 4.1)"), RAD]
+PlaneOffset = Annotated[float, Field(ge=-math.pi, le=math.pi, allow_inf_nan=False,
+                                     description="A plane's angle from LIGHT_DIRECTION towards VERTICAL_AXIS, in "
+                                                 "radians, [−π, π]"), RAD]
+Seconds = Annotated[float, Field(ge=0.0, allow_inf_nan=False), SECONDS]
+PositiveSeconds = Annotated[float, Field(gt=0.0, allow_inf_nan=False), SECONDS]
+NonNegativeMetres = Annotated[float, Field(ge=0.0, allow_inf_nan=False), METRES]
 PositiveInt = Annotated[int, Field(ge=1)]
 Vector3 = Annotated[list[Real], Field(min_length=3, max_length=3)]
 
@@ -77,6 +98,58 @@ class PyramidDirectionalLightFields(_Fields):
     use_full_intensity: bool = False
     minimum_colour_intensity: UnitInterval = 0.0
     invisible_behind: bool = False
+
+
+class ConeDirectionalLightFields(_Fields):
+    has_plane: bool = False
+    plane_angular_offset: PlaneOffset = 0.0
+    use_full_intensity: bool = False
+    minimum_colour_intensity: UnitInterval = 0.0
+    invisible_behind: bool = False
+
+
+class BlendDirectionalLightFields(_Fields):
+    upper_plane_angular_offset: PlaneOffset = 0.0
+    lower_plane_angular_offset: PlaneOffset = 0.0
+
+
+class FlashingLightBehaviourFields(_Fields):
+    period: PositiveSeconds
+    delay: Seconds = 0.0
+    duration: PositiveSeconds
+
+
+class StrobingLightBehaviourFields(_Fields):
+    period: Seconds
+    delay: Seconds = 0.0
+
+
+class RotatingLightBehaviourFields(_Fields):
+    period: PositiveSeconds
+
+
+class MovingLightBehaviourFields(_Fields):
+    speed: Annotated[float, Field(ge=0.0, allow_inf_nan=False), METRES_PER_SECOND]
+    delay: Seconds = 0.0
+
+
+class LightSourceFields(_Fields):
+    apply_to_children: bool = False
+    override_positional_lights: bool = False
+    override_infinite_lights: bool = False
+    active_light_value: bool = False
+
+
+class PositionalLightFields(LightSourceFields):
+    radius: NonNegativeMetres
+    constant_attenuation_factor: NonNegative
+    linear_attenuation_factor: NonNegative
+    quadratic_attenuation_factor: NonNegative
+
+
+class SpotLightFields(PositionalLightFields):
+    horizontal_drop_off_rate: NonNegative = 0.0
+    vertical_drop_off_rate: NonNegative = 0.0
 
 
 class LobeDataFields(_Fields):
@@ -136,13 +209,47 @@ _NODE_CONFIG = ConfigDict(extra="forbid", frozen=True, populate_by_name=True, st
 MAX_NAME_LENGTH = 4096
 Id = Annotated[str, Field(min_length=1, max_length=MAX_NAME_LENGTH)]
 
+#: Cardinalities for ``COMPONENTS``: (least, most), None for no upper bound.
+ONE, OPTIONAL, ANY, SOME = (1, 1), (0, 1), (0, None), (1, None)
+
+#: What a rule reports through: ``report(code, message, pointer)``.
+Report = Callable[[str, str, str], None]
+#: A checked component as a rule sees it: (canonical class, node or None when it has errors, pointer).
+Child = tuple[str, Any, str]
+
 
 class DRMObject(BaseModel):
     """Members every object may have. ``class`` is declared by each subclass as a literal."""
     model_config = _NODE_CONFIG
     drm_class: ClassVar[str]
+    #: The names a file may give this class (the concrete location classes read as Location_3D).
+    drm_names: ClassVar[tuple[str, ...]]
+    #: Classes this one may hold, by canonical name, with (least, most) of each.
+    COMPONENTS: ClassVar[dict[str, tuple[int, int | None]]] = {}
+    #: May stand at the top level (and inside DRM containers, which are looked through for it).
+    TOP_LEVEL: ClassVar[bool] = False
+    #: The class this one is associated to (exactly one association), or None for none.
+    ASSOCIATED_TO: ClassVar[str | None] = None
     id: Id | None = None
     associations: list[Id] = []
+
+    def __init_subclass__(cls, **kwargs):
+        super().__init_subclass__(**kwargs)
+        if "drm_class" in cls.__dict__ and "drm_names" not in cls.__dict__:
+            cls.drm_names = (cls.drm_class,)
+
+    @classmethod
+    def check(cls, report: Report, pointer: str, fields: Any, children: list[Child]) -> Any:
+        """The rules local to the class, on valid fields and checked components: False when the object is
+        invalid, replacement fields (a rule may normalise values), or None."""
+        return None
+
+    def component(self, model: type):
+        """The first component of the class ``model``, or None."""
+        for c in self.components:
+            if isinstance(c, model):
+                return c
+        return None
 
 
 def _class_literal(name: str):
@@ -152,11 +259,15 @@ def _class_literal(name: str):
 class NotModelledObject(BaseModel):
     """A DRM object that sedris-light does not model: passed over (looked through for lights at the top)."""
     model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
-    class_: Literal[not_modelled_names()] = Field(alias="class")  # type: ignore[valid-type]
+    class_: Annotated[str, AfterValidator(lambda name: _not_modelled_name(name))] = Field(
+        alias="class", json_schema_extra=lambda schema: schema.update(enum=list(NOT_MODELLED)))
     id: Id | None = None
     fields: dict[str, Any] = {}
     components: list[Any] = []
     associations: list[Id] = []
+
+
+_REGISTERED: dict[str, type[DRMObject]] = {}
 
 
 def _components(*models: type[BaseModel]):
@@ -167,13 +278,21 @@ def _components(*models: type[BaseModel]):
     by_name: dict[str, type[BaseModel]] = {}
     members = []
     for model in models:
-        for name in getattr(model, "drm_names", (model.drm_class,)):
+        for name in model.drm_names:
             by_name[name] = model
             members.append(Annotated[model, Tag(name)])
     members.append(Annotated[NotModelledObject, Tag("other")])
     return list[Annotated[Union[tuple(members)], Discriminator(tag)]]
 
 
+def modelled(cls):
+    """Registers a node class under each of its names (the order of registration is the docs' order)."""
+    for name in cls.drm_names:
+        _REGISTERED[name] = cls
+    return cls
+
+
+@modelled
 class Location3D(DRMObject):
     drm_class: ClassVar[str] = "Location_3D"
     drm_names: ClassVar[tuple[str, ...]] = ("Location_3D", "LSR_3D_Location", "CC_3D_Location")
@@ -181,39 +300,59 @@ class Location3D(DRMObject):
     fields: Location3DFields
 
 
+#: The concrete location classes, each only in a transmittal of its SRF.
+LOCATION_SRF = {"LSR_3D_Location": "LOCAL_SPACE_RECTANGULAR_3D", "CC_3D_Location": "GEOCENTRIC_3D"}
+
+
 class _ColourData(DRMObject):
     fields: ColourDataFields
 
 
+@modelled
 class AmbientColour(_ColourData):
     drm_class: ClassVar[str] = "Ambient_Colour"
     class_: Literal["Ambient_Colour"] = _class_literal("Ambient_Colour")
 
 
+@modelled
 class DiffuseColour(_ColourData):
     drm_class: ClassVar[str] = "Diffuse_Colour"
     class_: Literal["Diffuse_Colour"] = _class_literal("Diffuse_Colour")
 
 
+@modelled
 class EmissiveColour(_ColourData):
     drm_class: ClassVar[str] = "Emissive_Colour"
     class_: Literal["Emissive_Colour"] = _class_literal("Emissive_Colour")
 
 
+@modelled
 class SpecularColour(_ColourData):
     drm_class: ClassVar[str] = "Specular_Colour"
     class_: Literal["Specular_Colour"] = _class_literal("Specular_Colour")
 
 
-#: The order in which a light's RGB is taken from a Primitive_Colour (SPEC 3).
+#: The order in which a light's RGB is taken from a Primitive_Colour.
 COLOUR_PREFERENCE = ("Emissive_Colour", "Diffuse_Colour", "Ambient_Colour", "Specular_Colour")
+COLOUR_DATA = ("Ambient_Colour", "Diffuse_Colour", "Emissive_Colour", "Specular_Colour")
 
 
+@modelled
 class PrimitiveColour(DRMObject):
     drm_class: ClassVar[str] = "Primitive_Colour"
+    COMPONENTS: ClassVar[dict] = {name: OPTIONAL for name in COLOUR_DATA}
     class_: Literal["Primitive_Colour"] = _class_literal("Primitive_Colour")
     fields: NoFields = NoFields()
     components: _components(AmbientColour, DiffuseColour, EmissiveColour, SpecularColour) = []
+
+    @classmethod
+    def check(cls, report, pointer, fields, children):
+        for name, _, _ in children:
+            if name in COLOUR_DATA:
+                return None
+        report("primitive-colour-empty", "a Primitive_Colour needs at least one of Ambient_Colour, Diffuse_Colour, "
+               "Emissive_Colour, Specular_Colour", pointer)
+        return False
 
     def light_colour_data(self) -> _ColourData:
         """Emissive, else Diffuse, else Ambient, else Specular (a valid Primitive_Colour has at least one)."""
@@ -221,70 +360,98 @@ class PrimitiveColour(DRMObject):
         return next(found[name] for name in COLOUR_PREFERENCE if name in found)
 
 
+_UNIT_TOLERANCE = 1e-4
+
+
+@modelled
 class ReferenceVector(DRMObject):
     drm_class: ClassVar[str] = "Reference_Vector"
+    COMPONENTS: ClassVar[dict] = {"Location_3D": OPTIONAL}
     class_: Literal["Reference_Vector"] = _class_literal("Reference_Vector")
     fields: ReferenceVectorFields
     components: _components(Location3D) = []
 
+    @classmethod
+    def check(cls, report, pointer, fields, children):
+        x, y, z = fields.unit_vector
+        length = math.sqrt(x * x + y * y + z * z)
+        if not abs(length - 1.0) <= _UNIT_TOLERANCE:
+            report("vector-not-unit", f"unit_vector has length {length!r}; it must be 1 within {_UNIT_TOLERANCE}",
+                   f"{pointer}/fields/unit_vector")
+            return False
+        ux, uy, uz = x / length, y / length, z / length
+        if ux == x and uy == y and uz == z:
+            return None  # already unit to the last bit (a quotient keeps its dividend's sign, -0.0 included)
+        return construct(type(fields), {"vector_type": fields.vector_type, "unit_vector": [ux, uy, uz]})
 
+    @property
+    def has_location(self) -> bool:
+        return self.component(Location3D) is not None
+
+
+_PARALLEL_ERROR = 1e-9
+_PARALLEL_WARNING = 1e-3
+
+
+@modelled
 class LobeData(DRMObject):
     drm_class: ClassVar[str] = "Lobe_Data"
+    COMPONENTS: ClassVar[dict] = {"Reference_Vector": (2, 2)}
     class_: Literal["Lobe_Data"] = _class_literal("Lobe_Data")
     fields: LobeDataFields
     components: _components(ReferenceVector) = []
+
+    @classmethod
+    def check(cls, report, pointer, fields, children):
+        for name in ("horizontal_width", "vertical_width"):
+            if getattr(fields, name) == 0.0:
+                report("lobe-width-zero", f"{name} is 0: DRM 4.1 reads it as an empty lobe (DRM 4.0 read 0 as "
+                       "unbounded)", f"{pointer}/fields/{name}")
+        if len(children) != 2:
+            return None
+        first, second = children[0][1], children[1][1]
+        if first is None or second is None:
+            return None
+        first, second = first.fields, second.fields
+        if first.vector_type == "SE_REFVEC_LIGHT_DIRECTION" and second.vector_type == "SE_REFVEC_VERTICAL_AXIS":
+            f, u = first.unit_vector, second.unit_vector
+        elif first.vector_type == "SE_REFVEC_VERTICAL_AXIS" and second.vector_type == "SE_REFVEC_LIGHT_DIRECTION":
+            f, u = second.unit_vector, first.unit_vector
+        else:
+            types = sorted((first.vector_type, second.vector_type))
+            report("lobe-vectors", "Lobe_Data must hold one SE_REFVEC_LIGHT_DIRECTION and one "
+                   f"SE_REFVEC_VERTICAL_AXIS Reference_Vector, it holds {', '.join(types)}", pointer)
+            return False
+        angle = angle_between(f, u)
+        off_parallel = min(angle, math.pi - angle)
+        if off_parallel < _PARALLEL_ERROR:
+            report("lobe-vectors-parallel", f"LIGHT_DIRECTION and VERTICAL_AXIS are {off_parallel:.3g} rad from "
+                   "parallel: no frame exists", pointer)
+            return False
+        if off_parallel < _PARALLEL_WARNING:
+            report("lobe-ill-conditioned", f"LIGHT_DIRECTION and VERTICAL_AXIS are {off_parallel:.3g} rad from "
+                   "parallel: the lobe's roll is ill-conditioned", pointer)
+        return None
 
     def vector(self, vector_type: str) -> list[float]:
         return next(c.fields.unit_vector for c in self.components
                     if isinstance(c, ReferenceVector) and c.fields.vector_type == vector_type)
 
 
-class PyramidDirectionalLight(DRMObject):
-    drm_class: ClassVar[str] = "Pyramid_Directional_Light"
-    class_: Literal["Pyramid_Directional_Light"] = _class_literal("Pyramid_Directional_Light")
-    fields: PyramidDirectionalLightFields = PyramidDirectionalLightFields()
+def angle_between(a, c) -> float:
+    """The angle between two vectors: atan2 of |a x c| and a . c keeps its digits near 0 and near pi, where acos
+    of the dot product loses them."""
+    a0, a1, a2 = a
+    c0, c1, c2 = c
+    x, y, z = a1 * c2 - a2 * c1, a2 * c0 - a0 * c2, a0 * c1 - a1 * c0
+    return math.atan2(math.sqrt(x * x + y * y + z * z), a0 * c0 + a1 * c1 + a2 * c2)
+
+
+class _DirectionalLight(DRMObject):
+    """The DRM's <Directional Light Behaviour>: one lobe, and a reference location (validated, not used)."""
+    COMPONENTS: ClassVar[dict] = {"Lobe_Data": ONE, "Location_3D": OPTIONAL}
     components: _components(LobeData, Location3D) = []
-
-    @property
-    def lobe(self) -> LobeData:
-        return next(c for c in self.components if isinstance(c, LobeData))
-
-
-class LightRenderingProperties(DRMObject):
-    drm_class: ClassVar[str] = "Light_Rendering_Properties"
-    class_: Literal["Light_Rendering_Properties"] = _class_literal("Light_Rendering_Properties")
-    fields: LightRenderingPropertiesFields = LightRenderingPropertiesFields()
-    components: _components(PyramidDirectionalLight) = []
-
-    @property
-    def pyramid(self) -> PyramidDirectionalLight | None:
-        return next((c for c in self.components if isinstance(c, PyramidDirectionalLight)), None)
-
-
-class ColourIndex(DRMObject):
-    drm_class: ClassVar[str] = "Colour_Index"
-    class_: Literal["Colour_Index"] = _class_literal("Colour_Index")
-    fields: ColourIndexFields
-    components: list[NotModelledObject] = []
-
-
-class InlineColour(DRMObject):
-    drm_class: ClassVar[str] = "Inline_Colour"
-    class_: Literal["Inline_Colour"] = _class_literal("Inline_Colour")
-    fields: InlineColourFields
-    components: _components(PrimitiveColour) = []
-
-    @property
-    def primitive_colour(self) -> PrimitiveColour:
-        return next(c for c in self.components if isinstance(c, PrimitiveColour))
-
-
-class Point(DRMObject):
-    drm_class: ClassVar[str] = "Point"
-    class_: Literal["Point"] = _class_literal("Point")
-    fields: NoFields = NoFields()
-    components: _components(Location3D, LightRenderingProperties, ColourIndex, InlineColour) = []
-    #: Where the Point sits in its file (a JSON pointer); not part of the file format.
+    #: Where the behaviour sits in its file (a JSON pointer), for the rules of its Point.
     _pointer: str = PrivateAttr("")
 
     @property
@@ -292,20 +459,332 @@ class Point(DRMObject):
         return self._pointer
 
     @property
+    def lobe(self) -> LobeData:
+        return self.component(LobeData)
+
+
+@modelled
+class PyramidDirectionalLight(_DirectionalLight):
+    drm_class: ClassVar[str] = "Pyramid_Directional_Light"
+    class_: Literal["Pyramid_Directional_Light"] = _class_literal("Pyramid_Directional_Light")
+    fields: PyramidDirectionalLightFields = PyramidDirectionalLightFields()
+
+
+@modelled
+class ConeDirectionalLight(_DirectionalLight):
+    drm_class: ClassVar[str] = "Cone_Directional_Light"
+    class_: Literal["Cone_Directional_Light"] = _class_literal("Cone_Directional_Light")
+    fields: ConeDirectionalLightFields = ConeDirectionalLightFields()
+
+    @classmethod
+    def check(cls, report, pointer, fields, children):
+        if fields.plane_angular_offset != 0.0 and not fields.has_plane:
+            report("plane-offset-ignored", f"plane_angular_offset is {fields.plane_angular_offset!r} but has_plane "
+                   "is false: the offset is ignored", f"{pointer}/fields/plane_angular_offset")
+        return None
+
+
+@modelled
+class BlendDirectionalLight(_DirectionalLight):
+    drm_class: ClassVar[str] = "Blend_Directional_Light"
+    class_: Literal["Blend_Directional_Light"] = _class_literal("Blend_Directional_Light")
+    fields: BlendDirectionalLightFields = BlendDirectionalLightFields()
+
+    @classmethod
+    def check(cls, report, pointer, fields, children):
+        upper, lower = fields.upper_plane_angular_offset, fields.lower_plane_angular_offset
+        ok = True
+        if lower > upper:
+            report("blend-planes-order", f"lower_plane_angular_offset {lower!r} is above upper_plane_angular_offset "
+                   f"{upper!r}; the upper plane must not be below the lower", pointer)
+            ok = False
+        lobe = next((node for name, node, _ in children if name == "Lobe_Data"), None)
+        if lobe is not None:
+            half = lobe.fields.vertical_width / 2
+            outside = [f"{name} {value!r}" for name, value in (("upper_plane_angular_offset", upper),
+                                                              ("lower_plane_angular_offset", lower))
+                       if abs(value) > half]
+            if outside:
+                report("blend-planes-outside", f"{' and '.join(outside)} beyond half the vertical width "
+                       f"({half!r} rad): both planes must lie within the pyramid", pointer)
+                ok = False
+        return None if ok else False
+
+
+#: The DRM's <Directional Light Behaviour> classes: at most one per Light_Rendering_Properties.
+DIRECTIONAL = ("Pyramid_Directional_Light", "Cone_Directional_Light", "Blend_Directional_Light")
+
+
+@modelled
+class FlashingLightBehaviour(DRMObject):
+    drm_class: ClassVar[str] = "Flashing_Light_Behaviour"
+    class_: Literal["Flashing_Light_Behaviour"] = _class_literal("Flashing_Light_Behaviour")
+    fields: FlashingLightBehaviourFields
+
+    @classmethod
+    def check(cls, report, pointer, fields, children):
+        if not fields.duration < fields.period:
+            report("flashing-duration", f"duration {fields.duration!r} is not less than period {fields.period!r}: "
+                   "a flashing light is on for part of its period", pointer)
+            return False
+        return None
+
+
+@modelled
+class StrobingLightBehaviour(DRMObject):
+    drm_class: ClassVar[str] = "Strobing_Light_Behaviour"
+    class_: Literal["Strobing_Light_Behaviour"] = _class_literal("Strobing_Light_Behaviour")
+    fields: StrobingLightBehaviourFields
+
+    @classmethod
+    def check(cls, report, pointer, fields, children):
+        if fields.period == 0.0:
+            report("strobing-period-zero", "period is 0: the light is steady", f"{pointer}/fields/period")
+        return None
+
+
+@modelled
+class RotatingLightBehaviour(DRMObject):
+    drm_class: ClassVar[str] = "Rotating_Light_Behaviour"
+    class_: Literal["Rotating_Light_Behaviour"] = _class_literal("Rotating_Light_Behaviour")
+    fields: RotatingLightBehaviourFields
+
+
+def _vector_of_type(report, pointer, children, vector_type: str, owner: str, need_location: bool) -> bool:
+    """One Reference_Vector of ``vector_type`` (the count is COMPONENTS'), with a Location_3D when required."""
+    for name, node, child_pointer in children:
+        if name != "Reference_Vector" or node is None:
+            continue
+        if node.fields.vector_type != vector_type:
+            report("vector-type", f"the Reference_Vector of a {owner} must be of vector_type {vector_type}, not "
+                   f"{node.fields.vector_type}", pointer)
+            return False
+        if need_location and not node.has_location:
+            report("vector-location-missing", f"the {vector_type} Reference_Vector of a {owner} must have a "
+                   "Location_3D (the DRM's <<Required Reference Vector Location>>)", child_pointer)
+            return False
+    return True
+
+
+@modelled
+class MovingLightBehaviour(DRMObject):
+    drm_class: ClassVar[str] = "Moving_Light_Behaviour"
+    COMPONENTS: ClassVar[dict] = {"Reference_Vector": ONE}
+    class_: Literal["Moving_Light_Behaviour"] = _class_literal("Moving_Light_Behaviour")
+    fields: MovingLightBehaviourFields
+    components: _components(ReferenceVector) = []
+
+    @classmethod
+    def check(cls, report, pointer, fields, children):
+        ok = _vector_of_type(report, pointer, children, "SE_REFVEC_MOVEMENT_DIRECTION", "Moving_Light_Behaviour",
+                             need_location=True)
+        return None if ok else False
+
+    @property
+    def direction(self) -> list[float]:
+        return self.component(ReferenceVector).fields.unit_vector
+
+
+@modelled
+class TwinklingLightBehaviour(DRMObject):
+    drm_class: ClassVar[str] = "Twinkling_Light_Behaviour"
+    class_: Literal["Twinkling_Light_Behaviour"] = _class_literal("Twinkling_Light_Behaviour")
+    fields: NoFields = NoFields()
+
+
+#: The time behaviours: at most one of each per Light_Rendering_Properties.
+TIME_BEHAVIOURS = ("Flashing_Light_Behaviour", "Strobing_Light_Behaviour", "Rotating_Light_Behaviour",
+                   "Moving_Light_Behaviour", "Twinkling_Light_Behaviour")
+#: Light_Rendering_Behaviour classes not modelled yet: skipping one would export a wrong light, so it is an error.
+NOT_SUPPORTED = ("Volume_Light_Behaviour",)
+
+
+@modelled
+class LightRenderingProperties(DRMObject):
+    drm_class: ClassVar[str] = "Light_Rendering_Properties"
+    # Any number of directional behaviours here: more than one is the Homogeneous-LRP rule, with its own code.
+    COMPONENTS: ClassVar[dict] = {**{name: ANY for name in DIRECTIONAL},
+                                  **{name: OPTIONAL for name in TIME_BEHAVIOURS}}
+    class_: Literal["Light_Rendering_Properties"] = _class_literal("Light_Rendering_Properties")
+    fields: LightRenderingPropertiesFields = LightRenderingPropertiesFields()
+    components: _components(PyramidDirectionalLight, ConeDirectionalLight, BlendDirectionalLight,
+                            FlashingLightBehaviour, StrobingLightBehaviour, RotatingLightBehaviour,
+                            MovingLightBehaviour, TwinklingLightBehaviour) = []
+
+    @classmethod
+    def check(cls, report, pointer, fields, children):
+        directional = [name for name, _, _ in children if name in DIRECTIONAL]
+        if len(directional) > 1:
+            report("lrp-multiple-directional", "a Light_Rendering_Properties holds at most one directional "
+                   f"behaviour, this one holds {len(directional)} ({', '.join(directional)})", pointer)
+            return False
+        if not directional:
+            for name, _, child_pointer in children:
+                if name == "Rotating_Light_Behaviour":
+                    report("rotating-omnidirectional", "a Rotating_Light_Behaviour on a light without a directional "
+                           "behaviour: nothing is seen to turn", child_pointer)
+        return None
+
+    @property
+    def directional(self) -> _DirectionalLight | None:
+        """The directional behaviour, or None for an omnidirectional light."""
+        for c in self.components:
+            if isinstance(c, _DirectionalLight):
+                return c
+        return None
+
+
+@modelled
+class ColourIndex(DRMObject):
+    drm_class: ClassVar[str] = "Colour_Index"
+    ASSOCIATED_TO: ClassVar[str | None] = "Colour_Table_Group"
+    class_: Literal["Colour_Index"] = _class_literal("Colour_Index")
+    fields: ColourIndexFields
+    components: list[NotModelledObject] = []
+
+    @classmethod
+    def check(cls, report, pointer, fields, children):
+        return None if check_colour_mapping(report, pointer, fields.colour_mapping) else False
+
+
+@modelled
+class InlineColour(DRMObject):
+    drm_class: ClassVar[str] = "Inline_Colour"
+    COMPONENTS: ClassVar[dict] = {"Primitive_Colour": ONE}
+    class_: Literal["Inline_Colour"] = _class_literal("Inline_Colour")
+    fields: InlineColourFields
+    components: _components(PrimitiveColour) = []
+
+    @classmethod
+    def check(cls, report, pointer, fields, children):
+        return None if check_colour_mapping(report, pointer, fields.colour_mapping) else False
+
+    @property
+    def primitive_colour(self) -> PrimitiveColour:
+        return self.component(PrimitiveColour)
+
+
+def check_colour_mapping(report: Report, pointer: str, mapping: list[str]) -> bool:
+    if len(mapping) == 1:
+        return True  # one member: neither repeated nor combined
+    where = f"{pointer}/fields/colour_mapping"
+    if not mapping:
+        report("colour-mapping-empty", "colour_mapping must not be empty", where)
+        return False
+    if len(set(mapping)) != len(mapping):
+        report("field-type", "colour_mapping is a set: a member appears twice", where)
+        return False
+    if any(m in LIGHT_MAPPINGS for m in mapping):
+        report("colour-mapping-combined", "a light colour mapping (Primary_/Secondary_Light_Rendering_Behaviour) "
+               "cannot be combined with other members", where)
+        return False
+    return True
+
+
+_PRIMARY_ONLY = ["Primary_Light_Rendering_Behaviour"]
+_SECONDARY_ONLY = ["Secondary_Light_Rendering_Behaviour"]
+
+
+@modelled
+class Point(DRMObject):
+    drm_class: ClassVar[str] = "Point"
+    COMPONENTS: ClassVar[dict] = {"Location_3D": ONE, "Light_Rendering_Properties": OPTIONAL, "Colour_Index": ANY,
+                                  "Inline_Colour": ANY}
+    TOP_LEVEL: ClassVar[bool] = True
+    class_: Literal["Point"] = _class_literal("Point")
+    fields: NoFields = NoFields()
+    components: _components(Location3D, LightRenderingProperties, ColourIndex, InlineColour) = []
+    #: Where the Point sits in its file (a JSON pointer); not part of the file format.
+    _pointer: str = PrivateAttr("")
+
+    @classmethod
+    def check(cls, report, pointer, fields, children):
+        lrp = lrp_pointer = None
+        colours = []
+        for name, node, child_pointer in children:
+            if name == "Colour_Index" or name == "Inline_Colour":
+                if node is None:
+                    return False  # a colour with its own error: rules across the colours would only echo it
+                colours.append((node, child_pointer))
+            elif name == "Light_Rendering_Properties" and lrp_pointer is None:
+                lrp, lrp_pointer = node, child_pointer
+        if lrp_pointer is None:
+            for node, child_pointer in colours:
+                if any(m in LIGHT_MAPPINGS for m in node.fields.colour_mapping):
+                    report("colour-mapping-not-light", "a light colour mapping on a Point without "
+                           "Light_Rendering_Properties", f"{child_pointer}/fields/colour_mapping")
+                    return False
+            report("point-not-light", "this Point has no Light_Rendering_Properties, so it is not a light", pointer)
+            return None
+        primaries = []
+        secondaries = []
+        for colour in colours:
+            mapping = colour[0].fields.colour_mapping
+            if mapping == _PRIMARY_ONLY:
+                primaries.append(colour)
+            elif mapping == _SECONDARY_ONLY:
+                secondaries.append(colour)
+        ok = True
+        if not primaries:
+            report("colour-primary-missing", "this light has no colour with colour_mapping "
+                   "[Primary_Light_Rendering_Behaviour]", pointer)
+            ok = False
+        elif len(primaries) > 1:
+            report("colour-primary-multiple", f"this light has {len(primaries)} primary colours; it takes one",
+                   pointer)
+            ok = False
+        if len(secondaries) > 1:
+            report("colour-secondary-multiple", f"this light has {len(secondaries)} secondary colours; it takes at "
+                   "most one", pointer)
+            ok = False
+        if not ok or lrp is None:
+            return None if ok else False
+        directional = lrp.directional
+        if directional is None:
+            return None
+        behaviour_pointer = directional.pointer
+        primary = primaries[0][0]
+        full = primary.fields.intensity_level if isinstance(primary, ColourIndex) else 1.0
+        if isinstance(directional, BlendDirectionalLight):
+            if not secondaries:
+                report("blend-secondary-missing", "a Blend_Directional_Light without a secondary colour: its lower "
+                       "section shows the primary colour", pointer)
+            return None
+        minimum = directional.fields.minimum_colour_intensity
+        if minimum > full:
+            report("minimum-above-full", f"minimum_colour_intensity {minimum!r} is above the primary full "
+                   f"intensity {full!r}: the intensity rises away from the axis",
+                   f"{behaviour_pointer}/fields/minimum_colour_intensity")
+        if secondaries and directional.fields.invisible_behind and _bidirectional(directional.lobe.fields):
+            report("bidirectional-recipe", "the DRM's bi-directional recipe (widths π, invisible_behind, a "
+                   "secondary colour): the secondary colour can never be seen", pointer)
+        return None
+
+    @property
+    def pointer(self) -> str:
+        return self._pointer
+
+    @property
     def location(self) -> Location3D:
-        return next(c for c in self.components if isinstance(c, Location3D))
+        return self.component(Location3D)
 
     @property
     def light_rendering_properties(self) -> LightRenderingProperties | None:
-        return next((c for c in self.components if isinstance(c, LightRenderingProperties)), None)
+        return self.component(LightRenderingProperties)
 
     @property
     def colours(self) -> list[ColourIndex | InlineColour]:
         return [c for c in self.components if isinstance(c, (ColourIndex, InlineColour))]
 
 
+def _bidirectional(lobe) -> bool:
+    return abs(lobe.horizontal_width - math.pi) <= 1e-9 and abs(lobe.vertical_width - math.pi) <= 1e-9
+
+
+@modelled
 class ColourTable(DRMObject):
     drm_class: ClassVar[str] = "Colour_Table"
+    COMPONENTS: ClassVar[dict] = {"Primitive_Colour": SOME}
     class_: Literal["Colour_Table"] = _class_literal("Colour_Table")
     fields: NoFields = NoFields()
     components: _components(PrimitiveColour) = []
@@ -315,11 +794,29 @@ class ColourTable(DRMObject):
         return [c for c in self.components if isinstance(c, PrimitiveColour)]
 
 
+@modelled
 class ColourTableGroup(DRMObject):
     drm_class: ClassVar[str] = "Colour_Table_Group"
+    COMPONENTS: ClassVar[dict] = {"Colour_Table": SOME}
+    TOP_LEVEL: ClassVar[bool] = True
     class_: Literal["Colour_Table_Group"] = _class_literal("Colour_Table_Group")
     fields: ColourTableGroupFields
     components: _components(ColourTable) = []
+
+    @classmethod
+    def check(cls, report, pointer, fields, children):
+        tables = [(node, child_pointer) for name, node, child_pointer in children if name == "Colour_Table"]
+        ok = True
+        if fields.primary_table_index > len(tables):
+            report("colour-table-primary", f"primary_table_index {fields.primary_table_index} is beyond the "
+                   f"{len(tables)} Colour_Table(s) of the group", f"{pointer}/fields/primary_table_index")
+            ok = False
+        for table, table_pointer in tables:
+            if table is not None and len(table.entries) != fields.table_size:
+                report("colour-table-size", f"a Colour_Table of this group must hold table_size = "
+                       f"{fields.table_size} Primitive_Colour, this one holds {len(table.entries)}", table_pointer)
+                ok = False
+        return None if ok else False
 
     @property
     def tables(self) -> list[ColourTable]:
@@ -330,44 +827,186 @@ class ColourTableGroup(DRMObject):
         return self.tables[self.fields.primary_table_index - 1].entries[index - 1]
 
 
+_SOURCE_COLOURS = {"Ambient_Colour": ONE, "Diffuse_Colour": ONE, "Specular_Colour": ONE}
+
+
+class _LightSource(DRMObject):
+    """The DRM's <Light Source>: a real emitter, with one each of Ambient_, Diffuse_ and Specular_Colour."""
+    TOP_LEVEL: ClassVar[bool] = True
+    _pointer: str = PrivateAttr("")
+
+    @property
+    def pointer(self) -> str:
+        return self._pointer
+
+    def colour(self, model: type) -> _ColourData:
+        return self.component(model)
+
+
+@modelled
+class InfiniteLight(_LightSource):
+    drm_class: ClassVar[str] = "Infinite_Light"
+    COMPONENTS: ClassVar[dict] = {"Reference_Vector": ONE, **_SOURCE_COLOURS}
+    class_: Literal["Infinite_Light"] = _class_literal("Infinite_Light")
+    fields: LightSourceFields = LightSourceFields()
+    components: _components(ReferenceVector, AmbientColour, DiffuseColour, SpecularColour) = []
+
+    @classmethod
+    def check(cls, report, pointer, fields, children):
+        ok = _vector_of_type(report, pointer, children, "SE_REFVEC_LIGHT_DIRECTION", "Infinite_Light",
+                             need_location=True)
+        return None if ok else False
+
+    @property
+    def direction(self) -> list[float]:
+        return self.component(ReferenceVector).fields.unit_vector
+
+
+def _attenuation(report, pointer, fields) -> bool:
+    if (fields.constant_attenuation_factor == 0.0 and fields.linear_attenuation_factor == 0.0
+            and fields.quadratic_attenuation_factor == 0.0):
+        report("attenuation-zero", "constant_, linear_ and quadratic_attenuation_factor are all 0: the attenuation "
+               "1/(a + b·d + c·d²) divides by zero (the DRM's 1, 0, 0 means no attenuation)", pointer)
+        return False
+    return True
+
+
+@modelled
+class PositionalLight(_LightSource):
+    drm_class: ClassVar[str] = "Positional_Light"
+    COMPONENTS: ClassVar[dict] = {"Location_3D": ONE, **_SOURCE_COLOURS}
+    class_: Literal["Positional_Light"] = _class_literal("Positional_Light")
+    fields: PositionalLightFields
+    components: _components(Location3D, AmbientColour, DiffuseColour, SpecularColour) = []
+
+    @classmethod
+    def check(cls, report, pointer, fields, children):
+        return None if _attenuation(report, pointer, fields) else False
+
+    @property
+    def location(self) -> Location3D:
+        return self.component(Location3D)
+
+
+@modelled
+class SpotLight(_LightSource):
+    drm_class: ClassVar[str] = "Spot_Light"
+    COMPONENTS: ClassVar[dict] = {"Location_3D": ONE, "Lobe_Data": ONE, **_SOURCE_COLOURS}
+    class_: Literal["Spot_Light"] = _class_literal("Spot_Light")
+    fields: SpotLightFields
+    components: _components(Location3D, LobeData, AmbientColour, DiffuseColour, SpecularColour) = []
+
+    @classmethod
+    def check(cls, report, pointer, fields, children):
+        return None if _attenuation(report, pointer, fields) else False
+
+    @property
+    def location(self) -> Location3D:
+        return self.component(Location3D)
+
+    @property
+    def lobe(self) -> LobeData:
+        return self.component(LobeData)
+
+
+LIGHT_SOURCES = ("Infinite_Light", "Positional_Light", "Spot_Light")
+
+
 class Transmittal(BaseModel):
-    """A whole transmittal. As read, ``objects`` holds the Points and Colour_Table_Groups found at the top level
-    and inside DRM containers (in document order); the containers themselves are not kept."""
+    """A whole transmittal. As read, ``objects`` holds the top-level classes (Points, Colour_Table_Groups, light
+    sources) found at the top level and inside DRM containers (in document order); the containers are not kept."""
     model_config = ConfigDict(extra="forbid", frozen=True, strict=True)
     format: Literal["sedris-light/1"]
     name: Annotated[str, Field(max_length=MAX_NAME_LENGTH)] = ""
     srf: Srf = "LOCAL_SPACE_RECTANGULAR_3D"
-    objects: _components(Point, ColourTableGroup) = []
+    objects: _components(Point, ColourTableGroup, InfiniteLight, PositionalLight, SpotLight) = []
 
     @property
     def points(self) -> list[Point]:
         return [o for o in self.objects if isinstance(o, Point)]
 
     @property
+    def light_sources(self) -> list[_LightSource]:
+        return [o for o in self.objects if isinstance(o, _LightSource)]
+
+    @property
     def colour_table_groups(self) -> dict[str, ColourTableGroup]:
         return {o.id: o for o in self.objects if isinstance(o, ColourTableGroup) and o.id is not None}
 
 
-#: Field models by class name, for the reader.
-FIELDS_BY_CLASS: dict[str, type[BaseModel] | Any] = {
-    "Point": NoFields, "Location_3D": Location3DFields, "LSR_3D_Location": Location3DFields,
-    "CC_3D_Location": Location3DFields, "Light_Rendering_Properties": LightRenderingPropertiesFields,
-    "Pyramid_Directional_Light": PyramidDirectionalLightFields, "Lobe_Data": LobeDataFields,
-    "Reference_Vector": ReferenceVectorFields, "Colour_Index": ColourIndexFields,
-    "Inline_Colour": InlineColourFields, "Primitive_Colour": NoFields, "Ambient_Colour": ColourDataFields,
-    "Diffuse_Colour": ColourDataFields, "Emissive_Colour": ColourDataFields, "Specular_Colour": ColourDataFields,
-    "Colour_Table_Group": ColourTableGroupFields, "Colour_Table": NoFields,
-}
+# ------------------------------------------------------------------------------------------- derived tables
 
-#: Node models by class name.
-NODE_BY_CLASS: dict[str, type[DRMObject]] = {
-    "Point": Point, "Location_3D": Location3D, "LSR_3D_Location": Location3D, "CC_3D_Location": Location3D,
-    "Light_Rendering_Properties": LightRenderingProperties, "Pyramid_Directional_Light": PyramidDirectionalLight,
-    "Lobe_Data": LobeData, "Reference_Vector": ReferenceVector, "Colour_Index": ColourIndex,
-    "Inline_Colour": InlineColour, "Primitive_Colour": PrimitiveColour, "Ambient_Colour": AmbientColour,
-    "Diffuse_Colour": DiffuseColour, "Emissive_Colour": EmissiveColour, "Specular_Colour": SpecularColour,
-    "Colour_Table_Group": ColourTableGroup, "Colour_Table": ColourTable,
-}
+#: Node models by every name a file may use.
+NODE_BY_CLASS: dict[str, type[DRMObject]] = dict(_REGISTERED)
+#: Field models by class name, for the reader.
+FIELDS_BY_CLASS: dict[str, Any] = {name: get_type_hints(model, include_extras=True)["fields"]
+                                   for name, model in NODE_BY_CLASS.items()}
+#: The modelled classes, in the order of this module (the docs' order).
+MODELLED: tuple[str, ...] = tuple(NODE_BY_CLASS)
+#: The names a transmittal may hold at the top level.
+TOP_LEVEL: tuple[str, ...] = tuple(name for name, model in NODE_BY_CLASS.items() if model.TOP_LEVEL)
+
+
+def canonical(name: str) -> str:
+    """The class name the model reads ``name`` as (the concrete locations read as Location_3D)."""
+    return NODE_BY_CLASS[name].drm_class
+
+
+def _not_modelled() -> tuple[str, ...]:
+    return tuple(sorted(drm_class_names() - set(MODELLED)))
+
+
+#: The DRM 4.1 classes sedris-light passes over (sorted, for the schemas).
+NOT_MODELLED: tuple[str, ...] = _not_modelled()
+_NOT_MODELLED_SET = frozenset(NOT_MODELLED)
+
+
+def _not_modelled_name(name: str) -> str:
+    if name not in _NOT_MODELLED_SET:
+        raise ValueError(f"{name!r} is not a DRM class that sedris-light passes over")
+    return name
+
+
+_MODELLED_SET = frozenset(MODELLED)
+_NOT_SUPPORTED_SET = frozenset(NOT_SUPPORTED)
+
+
+def classify(name: str) -> str:
+    """``modelled``, ``not-supported`` (an error inside a Light_Rendering_Properties), ``not-modelled`` (a DRM name
+    passed over) or ``unknown``."""
+    if name in _MODELLED_SET:
+        return "modelled"
+    if name in _NOT_SUPPORTED_SET:
+        return "not-supported"
+    if name in _NOT_MODELLED_SET:
+        return "not-modelled"
+    return "unknown"
+
+
+@lru_cache(maxsize=4096)
+def suggest_class(name: str) -> str | None:
+    """The modelled class within two edits of ``name`` (case-insensitively), the nearest first; else None.
+    Cached: a file may misspell the same name many times."""
+    return nearest(name, MODELLED)
+
+
+# A model instance is its four slots, set through BaseModel's own slot descriptors (what object.__setattr__ would
+# look up on every call); no model class defines __new__, so object.__new__ is its constructor.
+_new = object.__new__
+_set_dict = BaseModel.__dict__["__dict__"].__set__
+_set_fields_set = BaseModel.__dict__["__pydantic_fields_set__"].__set__
+_set_extra = BaseModel.__dict__["__pydantic_extra__"].__set__
+_set_private = BaseModel.__dict__["__pydantic_private__"].__set__
+
+
+def construct(model: type, values: dict, private: dict | None = None):
+    """A model instance from values that are already valid (pydantic's own model_construct is 3x slower)."""
+    obj = _new(model)
+    _set_dict(obj, values)
+    _set_fields_set(obj, set(values))
+    _set_extra(obj, None)
+    _set_private(obj, private)
+    return obj
 
 
 def json_schema() -> dict:

@@ -3,19 +3,26 @@ from __future__ import annotations
 
 import colorsys
 
-from .lights import Light, LightColour, Lobe
-from .model import ColourIndex, ColourTableGroup, InlineColour, PrimitiveColour, Transmittal
+from .lights import Flashing, Light, LightColour, Lobe, Moving, Source, Strobing
+from .model import (AmbientColour, ColourIndex, ColourTableGroup, DiffuseColour, FlashingLightBehaviour,
+                    InfiniteLight, InlineColour, LobeData, Location3D, ReferenceVector, MovingLightBehaviour, PrimitiveColour,
+                    RotatingLightBehaviour, SpecularColour, SpotLight, StrobingLightBehaviour, Transmittal,
+                    TwinklingLightBehaviour)
 
 
-def rgb_of(primitive: PrimitiveColour) -> tuple[float, float, float]:
-    """A Primitive_Colour's light RGB: Emissive, else Diffuse, else Ambient, else Specular, converted to RGB."""
-    data = primitive.light_colour_data().fields
+def colour_data_rgb(data) -> tuple[float, float, float]:
+    """A colour's fields (RGB, CMY or HSV) as RGB."""
     if data.colour_model == "SE_COLRMOD_RGB":
         return (data.red, data.green, data.blue)
     if data.colour_model == "SE_COLRMOD_CMY":
         return (1.0 - data.cyan, 1.0 - data.magenta, 1.0 - data.yellow)
     hue = 0.0 if data.hue == 360.0 else data.hue
     return colorsys.hsv_to_rgb(hue / 360.0, data.saturation, data.value)
+
+
+def rgb_of(primitive: PrimitiveColour) -> tuple[float, float, float]:
+    """A Primitive_Colour's light RGB: Emissive, else Diffuse, else Ambient, else Specular, converted to RGB."""
+    return colour_data_rgb(primitive.light_colour_data().fields)
 
 
 def light_colour(colour: ColourIndex | InlineColour, groups: dict[str, ColourTableGroup]) -> LightColour:
@@ -25,41 +32,98 @@ def light_colour(colour: ColourIndex | InlineColour, groups: dict[str, ColourTab
     return LightColour(rgb_of(colour.primitive_colour), 1.0)
 
 
+def _lobe(lobe_data: LobeData) -> Lobe:
+    return Lobe(lobe_data.fields.horizontal_width, lobe_data.fields.vertical_width,
+                tuple(lobe_data.vector("SE_REFVEC_LIGHT_DIRECTION")),
+                tuple(lobe_data.vector("SE_REFVEC_VERTICAL_AXIS")))
+
+
+def _time_behaviours(lrp) -> dict:
+    values: dict = {}
+    for behaviour in lrp.components:
+        f = behaviour.fields
+        if isinstance(behaviour, FlashingLightBehaviour):
+            values["flashing"] = Flashing(f.period, f.delay, f.duration)
+        elif isinstance(behaviour, StrobingLightBehaviour):
+            values["strobing"] = Strobing(f.period, f.delay)
+        elif isinstance(behaviour, RotatingLightBehaviour):
+            values["rotating_period"] = f.period
+        elif isinstance(behaviour, MovingLightBehaviour):
+            values["moving"] = Moving(f.speed, f.delay, tuple(behaviour.direction))
+        elif isinstance(behaviour, TwinklingLightBehaviour):
+            values["twinkling"] = True
+    return values
+
+
+def _point_light(point, groups) -> Light | None:
+    lrp = point.light_rendering_properties
+    if lrp is None:
+        return None
+    primary = secondary = None
+    for colour in point.colours:
+        mapping = colour.fields.colour_mapping
+        if mapping == ["Primary_Light_Rendering_Behaviour"]:
+            primary = light_colour(colour, groups)
+        elif mapping == ["Secondary_Light_Rendering_Behaviour"]:
+            secondary = light_colour(colour, groups)
+    directional = lrp.directional
+    behaviour: dict = {}
+    if directional is not None:
+        behaviour = {name: getattr(directional.fields, name) for name in type(directional.fields).model_fields}
+    lrp_fields = lrp.fields
+    return Light(
+        id=point.id, pointer=point.pointer, position=tuple(point.location.fields.coordinates),
+        directional_class=directional.drm_class if directional is not None else "Light_Rendering_Properties",
+        lobe=_lobe(directional.lobe) if directional is not None else None,
+        use_full_intensity=behaviour.pop("use_full_intensity", False),
+        minimum_colour_intensity=behaviour.pop("minimum_colour_intensity", 0.0),
+        invisible_behind=behaviour.pop("invisible_behind", False),
+        primary=primary, secondary=secondary,
+        display_type=lrp_fields.display_type, light_diameter=lrp_fields.light_diameter,
+        light_extinguishing_range=lrp_fields.light_extinguishing_range,
+        random_area_light=lrp_fields.random_area_light, active_light_value=lrp_fields.active_light_value,
+        candela_value=lrp_fields.candela_value,
+        **behaviour, **_time_behaviours(lrp),
+    )
+
+
+def _source_light(source) -> Light:
+    f = source.fields
+    ambient = colour_data_rgb(source.component(AmbientColour).fields)
+    diffuse = colour_data_rgb(source.component(DiffuseColour).fields)
+    specular = colour_data_rgb(source.component(SpecularColour).fields)
+    common = dict(ambient=ambient, diffuse=diffuse, specular=specular, apply_to_children=f.apply_to_children,
+                  override_positional_lights=f.override_positional_lights,
+                  override_infinite_lights=f.override_infinite_lights)
+    if isinstance(source, InfiniteLight):
+        vector = source.component(ReferenceVector)
+        position = tuple(vector.component(Location3D).fields.coordinates)
+        record = Source(direction=tuple(vector.fields.unit_vector), **common)
+        lobe = None
+    else:
+        position = tuple(source.location.fields.coordinates)
+        extra = {}
+        if isinstance(source, SpotLight):
+            extra = dict(horizontal_drop_off_rate=f.horizontal_drop_off_rate,
+                         vertical_drop_off_rate=f.vertical_drop_off_rate)
+        record = Source(radius=f.radius, attenuation=(f.constant_attenuation_factor, f.linear_attenuation_factor,
+                                                      f.quadratic_attenuation_factor), **extra, **common)
+        lobe = _lobe(source.lobe) if isinstance(source, SpotLight) else None
+    return Light(id=source.id, pointer=source.pointer, position=position, directional_class=source.drm_class,
+                 lobe=lobe, use_full_intensity=False, minimum_colour_intensity=0.0, invisible_behind=False,
+                 primary=LightColour(diffuse, 1.0), secondary=None, active_light_value=f.active_light_value,
+                 source=record)
+
+
 def resolve_lights(transmittal: Transmittal) -> list[Light]:
-    """Every Point that has Light_Rendering_Properties, as a :class:`Light`, in document order."""
+    """Every light in document order: each Point that has Light_Rendering_Properties, and each light source."""
     groups = transmittal.colour_table_groups
     lights = []
-    for point in transmittal.points:
-        lrp = point.light_rendering_properties
-        if lrp is None:
-            continue
-        primary = secondary = None
-        for colour in point.colours:
-            mapping = colour.fields.colour_mapping
-            if mapping == ["Primary_Light_Rendering_Behaviour"]:
-                primary = light_colour(colour, groups)
-            elif mapping == ["Secondary_Light_Rendering_Behaviour"]:
-                secondary = light_colour(colour, groups)
-        pyramid = lrp.pyramid
-        lobe = None
-        if pyramid is not None:
-            lobe_data = pyramid.lobe
-            lobe = Lobe(lobe_data.fields.horizontal_width, lobe_data.fields.vertical_width,
-                        tuple(lobe_data.vector("SE_REFVEC_LIGHT_DIRECTION")),
-                        tuple(lobe_data.vector("SE_REFVEC_VERTICAL_AXIS")))
-            behaviour = pyramid.fields
-        lrp_fields = lrp.fields
-        lights.append(Light(
-            id=point.id, pointer=point.pointer, position=tuple(point.location.fields.coordinates),
-            directional_class="Pyramid_Directional_Light" if pyramid is not None else "Light_Rendering_Properties",
-            lobe=lobe,
-            use_full_intensity=behaviour.use_full_intensity if pyramid is not None else False,
-            minimum_colour_intensity=behaviour.minimum_colour_intensity if pyramid is not None else 0.0,
-            invisible_behind=behaviour.invisible_behind if pyramid is not None else False,
-            primary=primary, secondary=secondary,
-            display_type=lrp_fields.display_type, light_diameter=lrp_fields.light_diameter,
-            light_extinguishing_range=lrp_fields.light_extinguishing_range,
-            random_area_light=lrp_fields.random_area_light, active_light_value=lrp_fields.active_light_value,
-            candela_value=lrp_fields.candela_value,
-        ))
+    for obj in transmittal.objects:
+        if obj.drm_class == "Point":
+            light = _point_light(obj, groups)
+            if light is not None:
+                lights.append(light)
+        elif obj.drm_class in ("Infinite_Light", "Positional_Light", "Spot_Light"):
+            lights.append(_source_light(obj))
     return lights
