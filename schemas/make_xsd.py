@@ -1,8 +1,9 @@
 """Write ``schemas/transmittal.xsd``: the XSD 1.0 of the XML encoding of ``sedris-light/1`` (SPEC 2 and 3).
 
-Run ``python schemas/make_xsd.py`` after changing this file or ``sedris_light/data/drm-classes.txt``;
-``tests/test_xsd.py`` fails when the committed schema differs from what this script writes. Standard library only,
-so the schema can be rebuilt before the package is installed.
+Everything about the classes (their fields, types, ranges, defaults, components and counts) comes from the class
+description, ``sedris_light/model.py``; this module knows only how to say it in XSD 1.0. Regenerate with
+``python schemas/regenerate.py`` (or ``python schemas/make_xsd.py``); ``tests/test_xsd.py`` fails when the
+committed schema differs from what this script writes.
 
 Why a generator and not a hand-written file:
 
@@ -37,6 +38,12 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 REPO = HERE.parent
+if str(REPO) not in sys.path:
+    sys.path.insert(0, str(REPO))
+
+import typing  # noqa: E402
+
+from sedris_light import model as description  # noqa: E402
 DRM_CLASSES = REPO / "sedris_light" / "data" / "drm-classes.txt"
 OUTPUT = HERE / "transmittal.xsd"
 
@@ -154,109 +161,183 @@ def at_most_pattern(bound: float) -> str:
 POSITIVE_INTEGER = r"\+?0*[1-9][0-9]*"
 #: Vectors: exactly three reals, single spaces between them (the reader splits on one space).
 VECTOR_3 = f"({REAL}) ({REAL}) ({REAL})"
-LIGHT_MAPPINGS = ("Primary_Light_Rendering_Behaviour", "Secondary_Light_Rendering_Behaviour")
-OTHER_MAPPINGS = ("Front_Primary", "Front_Distance_Blend", "Front_Image_Blend", "Back_Primary",
-                  "Back_Distance_Blend", "Back_Image_Blend")
+LIGHT_MAPPINGS = description.LIGHT_MAPPINGS
+OTHER_MAPPINGS = tuple(m for m in typing.get_args(description.ColourMappingMember) if m not in LIGHT_MAPPINGS)
 _OTHER = "(" + "|".join(OTHER_MAPPINGS) + ")"
-#: A set: never empty, single spaces, and a light flag only alone (SPEC 3). Duplicates are the validator's.
+#: A set: never empty, single spaces, and a light flag only alone. Duplicates are the validator's.
 COLOUR_MAPPING = "|".join(LIGHT_MAPPINGS) + f"|{_OTHER}( {_OTHER})*"
+#: |x| <= pi: the magnitude's pattern after an optional minus sign (float("-x") is -float("x")).
+PLANE_OFFSET = f"-?({at_most_pattern(math.pi)})"
 
 # ----------------------------------------------------------------------------------------------- the classes
-# SPEC 3. Field: (name, simple type, required?, DRM default or None).
+# Read off the class description: each field's simple type from its annotation and bounds.
 
-LOCATIONS = ("Location_3D", "LSR_3D_Location", "CC_3D_Location")
-COLOUR_DATA = ("Ambient_Colour", "Diffuse_Colour", "Emissive_Colour", "Specular_Colour")
-NOT_SUPPORTED_IN_LRP = ("Cone_Directional_Light", "Blend_Directional_Light")
+LOCATIONS = description.NODE_BY_CLASS["Location_3D"].drm_names
+COLOUR_DATA = description.COLOUR_DATA
 
-FIELDS = {
-    "Point": [],
-    "Location": [("coordinates", "Vector3", True, None)],
-    "Light_Rendering_Properties": [
-        ("display_type", "PointLightDisplayType", False, "SE_PTLTDISPTYP_RASTER"),
-        ("light_diameter", "NonNegativeReal", False, "0.0"),
-        ("light_extinguishing_range", "NonNegativeReal", False, "0.0"),
-        ("random_area_light", "Boolean", False, "SE_FALSE"),
-        ("active_light_value", "Boolean", False, "SE_FALSE"),
-        ("candela_value", "NonNegativeReal", False, "0.0"),
-    ],
-    "Pyramid_Directional_Light": [
-        ("use_full_intensity", "Boolean", False, "SE_FALSE"),
-        ("minimum_colour_intensity", "UnitIntervalReal", False, "0.0"),
-        ("invisible_behind", "Boolean", False, "SE_FALSE"),
-    ],
-    "Lobe_Data": [("horizontal_width", "LobeWidth", True, None), ("vertical_width", "LobeWidth", True, None)],
-    "Reference_Vector": [("vector_type", "LobeReferenceVectorType", True, None),
-                         ("unit_vector", "Vector3", True, None)],
-    "Colour_Index": [("colour_mapping", "ColourMapping", True, None), ("index", "PositiveInteger", True, None),
-                     ("intensity_level", "UnitIntervalReal", True, None)],
-    "Inline_Colour": [("colour_mapping", "ColourMapping", True, None)],
-    "Primitive_Colour": [],
-    # XSD 1.0 has no co-occurrence constraints: which three components go with which colour_model is the
-    # validator's, so all nine are optional here.
-    "Colour_Data": [("colour_model", "ColourModel", True, None)] +
-                   [(name, "UnitIntervalReal", False, None) for name in ("red", "green", "blue", "cyan",
-                                                                          "magenta", "yellow")] +
-                   [("hue", "HueDegrees", False, None), ("saturation", "UnitIntervalReal", False, None),
-                    ("value", "UnitIntervalReal", False, None)],
-    "Colour_Table_Group": [("primary_table_index", "PositiveInteger", True, None),
-                           ("table_size", "PositiveInteger", True, None)],
-    "Colour_Table": [],
+#: Simple types of real fields by their bounds (lower, upper): the pattern carries the range. A strict bound
+#: (> 0) is spelt as its inclusive pattern; excluding the bound itself is the validator's.
+REAL_TYPES = {
+    (None, None): "Real",
+    (0.0, None): "NonNegativeReal",
+    (0.0, 1.0): "UnitIntervalReal",
+    (0.0, 2 * math.pi): "LobeWidth",
+    (0.0, 360.0): "HueDegrees",
+    (-math.pi, math.pi): "PlaneOffset",
 }
+ENUM_TYPES = {"SE_PTLTDISPTYP_RASTER": "PointLightDisplayType", "SE_REFVEC_CAMERA_FORWARD_AXIS": "ReferenceVectorType",
+              "SE_COLRMOD_RGB": "ColourModel"}
+
+
+def _bounds(info) -> tuple[float | None, float | None]:
+    lower = upper = None
+    for item in info.metadata:
+        for name in ("ge", "gt"):
+            if getattr(item, name, None) is not None:
+                lower = float(getattr(item, name))
+        for name in ("le", "lt"):
+            if getattr(item, name, None) is not None:
+                upper = float(getattr(item, name))
+    return lower, upper
+
+
+def simple_type(name: str, info) -> str:
+    """The simple type of one field, from its annotation and metadata in the class description."""
+    annotation = info.annotation
+    if name == "colour_mapping":
+        return "ColourMapping"
+    if annotation is bool:
+        return "Boolean"
+    if annotation is int:
+        return "PositiveInteger"
+    if annotation is float:
+        return REAL_TYPES[_bounds(info)]
+    if typing.get_origin(annotation) is list:
+        return "Vector3"
+    if typing.get_origin(annotation) is typing.Literal:
+        values = typing.get_args(annotation)
+        if name == "colour_model":
+            return "ColourModel"
+        return ENUM_TYPES[values[0]]
+    raise SystemExit(f"no XSD type for field {name}: {annotation!r}")
+
+
+def _default_text(value) -> str | None:
+    if value is None or value is ...:
+        return None
+    if value is True or value is False:
+        return "SE_TRUE" if value else "SE_FALSE"
+    return repr(value) if isinstance(value, float) else str(value)
+
+
+def _field_models(cls_name: str) -> list:
+    annotation = description.FIELDS_BY_CLASS[cls_name]
+    if isinstance(annotation, type):
+        return [annotation]
+    args = typing.get_args(annotation)
+    union = args[0] if args else annotation
+    return list(typing.get_args(union))
+
+
+def class_fields(cls_name: str) -> list[tuple[str, str, bool, str | None]]:
+    """(name, simple type, required?, default) of each field, in the class description's order. A colour's
+    fields are the union of its three models, all optional but colour_model: XSD 1.0 has no co-occurrence
+    constraints, so which go with which colour_model is the validator's."""
+    models = _field_models(cls_name)
+    out: dict[str, tuple[str, str, bool, str | None]] = {}
+    for model in models:
+        for name, info in model.model_fields.items():
+            if name in out:
+                continue
+            required = info.is_required() and (len(models) == 1 or name == "colour_model")
+            out[name] = (name, simple_type(name, info), required,
+                         None if info.is_required() else _default_text(info.default))
+    return list(out.values())
+
+
+#: The complex type of each modelled element: one per class, the locations and the colours sharing theirs.
+TYPE_OF = {name: name for name in description.MODELLED}
+TYPE_OF.update({name: "Location" for name in LOCATIONS})
+TYPE_OF.update({name: "Colour_Data" for name in COLOUR_DATA})
+MODELLED = description.MODELLED
+FIELDS = {TYPE_OF[name]: class_fields(name) for name in MODELLED}
 
 ENUMERATIONS = {
-    "Srf": ("LOCAL_SPACE_RECTANGULAR_3D", "GEOCENTRIC_3D"),
+    "Srf": description.SRFS,
     "Boolean": ("SE_TRUE", "SE_FALSE", "true", "false"),
-    "PointLightDisplayType": ("SE_PTLTDISPTYP_RASTER", "SE_PTLTDISPTYP_CALLIGRAPHIC"),
-    # The DRM has 17 vector types; a Lobe_Data holds only these two, and SPEC 3 models Reference_Vector only
-    # inside a Lobe_Data, so any other type is an error either way (the validator's is a rule on the Lobe_Data).
-    "LobeReferenceVectorType": ("SE_REFVEC_LIGHT_DIRECTION", "SE_REFVEC_VERTICAL_AXIS"),
+    "PointLightDisplayType": typing.get_args(description.DisplayType),
+    "ReferenceVectorType": typing.get_args(description.ReferenceVectorType),
     "ColourModel": ("SE_COLRMOD_RGB", "SE_COLRMOD_CMY", "SE_COLRMOD_HSV"),
 }
 
 PATTERNS = {
-    "Real": (REAL, "A JSON number (SPEC 2): no NaN, INF, leading +, .5, 1., 1_000 or surrounding spaces."),
-    "NonNegativeReal": (NON_NEGATIVE_REAL, "A real >= 0 (-0 included)."),
+    "Real": (REAL, "A JSON number: no NaN, INF, leading +, .5, 1., 1_000 or surrounding spaces."),
+    "NonNegativeReal": (NON_NEGATIVE_REAL, "A real >= 0 (-0 included; where the class requires > 0, excluding 0 "
+                        "is the validator's)."),
     "UnitIntervalReal": (at_most_pattern(1.0), "A real in [0, 1]."),
     "LobeWidth": (at_most_pattern(2 * math.pi), "A full lobe width in radians, in [0, 2 pi] (DRM 4.1)."),
     "HueDegrees": (at_most_pattern(360.0), "A hue in degrees, in [0, 360] (360 is read as 0)."),
+    "PlaneOffset": (PLANE_OFFSET, "A plane's angle in radians, in [-pi, pi]."),
     "PositiveInteger": (POSITIVE_INTEGER, "SE_Integer_Positive: decimal digits with an optional +, >= 1."),
     "Vector3": (VECTOR_3, "Three reals separated by single spaces."),
     "ColourMapping": (COLOUR_MAPPING, "An SE_Colour_Mapping set: member names separated by single spaces; "
                       "Primary_/Secondary_Light_Rendering_Behaviour only alone. A repeated member is the "
                       "validator's to reject."),
-    "SingleId": (r"\S+", "One id (a Colour_Index's association)."),
+    "SingleId": (r"\S+", "One id (an association)."),
 }
+#: More optional one-of slots than this in one class and they are written as free components (their "at most
+#: one" left to the validator): the tree of all orders grows as the factorial of the slots.
+MAX_OPTIONAL_SLOTS = 4
 
-SCHEMA_DOC = """\
-sedris-light/1, XML encoding (SPEC 2 and 3). Generated by schemas/make_xsd.py from
-sedris_light/data/drm-classes.txt: do not edit by hand.
+
+def _cardinality(least: int, most: int | None) -> str:
+    if most is None:
+        return "at least one" if least else "any number of"
+    if least == most:
+        return "one" if least == 1 else f"exactly {least}"
+    return "at most one"
+
+
+def _counts_text() -> str:
+    parts = []
+    for name in MODELLED:
+        model = description.NODE_BY_CLASS[name]
+        if model.drm_class != name or not model.COMPONENTS:
+            continue
+        counts = ", ".join(f"{_cardinality(*bounds)} {child}" for child, bounds in model.COMPONENTS.items())
+        parts.append(f"{name}: {counts}")
+    return "; ".join(parts)
+
+
+SCHEMA_DOC = f"""\
+sedris-light/1, XML encoding. Generated by schemas/make_xsd.py from the class description
+(sedris_light/model.py) and sedris_light/data/drm-classes.txt: do not edit by hand.
 
 An element is a DRM class, its attributes are the class's fields plus the reserved id and associations, its
-child elements are its components. No namespace. Values follow SPEC 2 exactly: reals in the JSON number
-grammar, booleans SE_TRUE/SE_FALSE/true/false, integers as decimal digits, vectors and sets separated by single
-spaces; ranges are in the patterns (see make_xsd.py for the few spellings whose range is left to the validator).
+child elements are its components. No namespace. Values: reals in the JSON number grammar, booleans
+SE_TRUE/SE_FALSE/true/false, integers as decimal digits, vectors and sets separated by single spaces; ranges are in
+the patterns (see make_xsd.py for the few spellings whose range is left to the validator).
 
-Components may come in any order. The counts SPEC 3 gives are enforced whatever the order (Point: one
-location, at most one Light_Rendering_Properties; Light_Rendering_Properties: at most one
-Pyramid_Directional_Light; Pyramid_Directional_Light: one Lobe_Data, at most one location; Lobe_Data: two
-Reference_Vector; Reference_Vector: at most one location; Inline_Colour: one Primitive_Colour; Primitive_Colour:
-at most one of each colour, at least one; Colour_Table_Group: at least one Colour_Table; Colour_Table: at least
-one Primitive_Colour). A Colour_Index has exactly one id in associations; no other modelled class has any.
+Components may come in any order. The counts of the class description are enforced whatever the order
+({_counts_text()}); at most one directional behaviour per Light_Rendering_Properties. Classes with more than
+{MAX_OPTIONAL_SLOTS} optional components of one each leave "at most one of each" to the validator (the time
+behaviours of a Light_Rendering_Properties). A class associated to another has exactly one id in associations; no
+other modelled class has any.
 
 Left to the validator (sedris-light validate), because XSD 1.0 cannot express them: the unit length of
-Reference_Vector.unit_vector and the angle between the two vectors; that a Lobe_Data holds one vector of each
-type; which components go with a colour_model; a repeated colour_mapping member; that a Colour_Table holds
-exactly table_size entries and primary_table_index does not exceed the number of tables; that a Colour_Index's
-index does not exceed its group's table_size and that its association resolves to a Colour_Table_Group; unique
-ids; one primary and at most one secondary colour per light; that LSR_3D_Location / CC_3D_Location appear only in
-a transmittal of their srf; values that overflow to infinity (1e999); the warnings of SPEC 3.
+Reference_Vector.unit_vector and the angle between two vectors; which vector_type a Reference_Vector must have
+where it stands; which components go with a colour_model; a repeated colour_mapping member; table sizes and
+indices; that associations resolve; unique ids; one primary and at most one secondary colour per light; that
+LSR_3D_Location / CC_3D_Location appear only in a transmittal of their srf; strict bounds (> 0) and rules across
+fields (a flashing duration below its period, the order of a Blend's planes, attenuation factors not all 0);
+values that overflow to infinity (1e999); the warnings.
 
-DRM classes that SPEC 3 does not model (every other name in drm-classes.txt) are accepted with any attributes,
-as the validator accepts them with a warning. At the top level and inside one another they are containers, holding
-what the top level holds (and, as the validator reads them, any modelled class, which is checked); inside a
-modelled object they are passed over with their subtree, whose elements must still be DRM class names.
-Cone_Directional_Light and Blend_Directional_Light are refused inside a Light_Rendering_Properties (SPEC 3: an
-error, not a warning). A name that is not a DRM class is refused everywhere."""
+DRM classes that sedris-light does not model (every other name in drm-classes.txt) are accepted with any
+attributes, as the validator accepts them with a warning. At the top level and inside one another they are
+containers, holding what the top level holds (and, as the validator reads them, any modelled class, which is
+checked); inside a modelled object they are passed over with their subtree, whose elements must still be DRM class
+names. {", ".join(description.NOT_SUPPORTED)} is refused inside a Light_Rendering_Properties (an error, not a
+warning: skipping it would export a wrong light). A name that is not a DRM class is refused everywhere."""
 
 
 def drm_names(path: Path = DRM_CLASSES) -> list[str]:
@@ -267,14 +348,6 @@ def drm_names(path: Path = DRM_CLASSES) -> list[str]:
             names.append(line.split()[0])
     return names
 
-
-MODELLED = ("Point",) + LOCATIONS + ("Light_Rendering_Properties", "Pyramid_Directional_Light", "Lobe_Data",
-                                     "Reference_Vector", "Colour_Index", "Inline_Colour", "Primitive_Colour") + \
-    COLOUR_DATA + ("Colour_Table_Group", "Colour_Table")
-#: The complex type of each modelled element.
-TYPE_OF = {name: name for name in MODELLED}
-TYPE_OF.update({name: "Location" for name in LOCATIONS})
-TYPE_OF.update({name: "Colour_Data" for name in COLOUR_DATA})
 
 # ----------------------------------------------------------------------------------------------- XML building
 
@@ -364,10 +437,86 @@ def object_attributes(complex_type: ET.Element, cls: str) -> None:
             attrs["default"] = default
         xs("attribute", complex_type, **attrs)
     xs("attributeGroup", complex_type, ref="ObjectId")
-    if cls == "Colour_Index":
+    if description.NODE_BY_CLASS.get(cls) is not None and description.NODE_BY_CLASS[cls].ASSOCIATED_TO:
         xs("attribute", complex_type, name="associations", type="SingleId", use="required")
     else:
         xs("attribute", complex_type, name="associations", type="NoAssociations")
+
+
+def _slot_names(child: str) -> tuple[str, ...]:
+    return description.NODE_BY_CLASS[child].drm_names
+
+
+def _class_doc(model) -> str:
+    if not model.COMPONENTS:
+        return f"{model.drm_class}: no components of its own."
+    return f"{model.drm_class}: " + ", ".join(f"{_cardinality(*bounds)} {child}"
+                                               for child, bounds in model.COMPONENTS.items()) + "."
+
+
+def content_model(schema: ET.Element, complex_type: ET.Element, model) -> None:
+    """The components of one class, in any order, with the counts its ``COMPONENTS`` gives."""
+    name = model.drm_class
+    skipped_group = ("NotModelledInLightRenderingProperties" if model is description.LightRenderingProperties
+                     else "NotModelled")
+    components = model.COMPONENTS
+    if not components:
+        others(complex_type, skipped_group)
+        return
+    directional = [c for c in components if c in description.DIRECTIONAL]
+    required, optional, free, several = [], [], [], []
+    if directional:   # at most one directional behaviour: one optional slot of any of them
+        optional.append(tuple(n for c in directional for n in _slot_names(c)))
+    for child, (least, most) in components.items():
+        if child in directional:
+            continue
+        names = _slot_names(child)
+        if (least, most) == (1, 1):
+            required.append(names)
+        elif (least, most) == (0, 1):
+            optional.append(names)
+        elif least == 0 and most is None:
+            free.extend(names)
+        elif least == 1 and most is None:
+            several.append(child)
+        elif least == most:
+            required.extend([names] * least)
+        else:
+            raise SystemExit(f"no XSD content model for {name}: {child} {least}..{most}")
+    if len(optional) > MAX_OPTIONAL_SLOTS:
+        keep = optional[:1] if directional else []
+        free.extend(n for names in optional[len(keep):] for n in names)
+        optional = keep
+    group = skipped_group
+    if free:
+        group = f"{name}_Free"
+        flat_group(schema, group, f"{name}'s components whose count is free here, and passed-over classes.",
+                   [(n, TYPE_OF[n]) for n in free] +
+                   [(n, "DRM_Skipped") for n in _unmodelled_names()
+                    if model is not description.LightRenderingProperties or n not in description.NOT_SUPPORTED])
+    if several:
+        (child,) = several  # one "one or more" class per container (Colour_Table_Group, Colour_Table)
+        with_child = f"{name}_Or{child}"
+        flat_group(schema, with_child, "", [(n, TYPE_OF[n]) for n in _slot_names(child)] +
+                   [(n, "DRM_Skipped") for n in _unmodelled_names()])
+        one_or_more(complex_type, child, group, with_child)
+        return
+    if len(required) == 2 and required[0] == required[1] and not optional:
+        sequence = xs("sequence", complex_type)   # exactly two of one class (a Lobe_Data's vectors)
+        for names in required:
+            others(sequence, group)
+            slot(sequence, names)
+        others(sequence, group)
+        return
+    at_least_one = model is description.PrimitiveColour
+    any_order(complex_type, required, optional, group, at_least_one=at_least_one)
+
+
+_UNMODELLED: list[str] = []
+
+
+def _unmodelled_names() -> list[str]:
+    return _UNMODELLED
 
 
 def build(names: list[str]) -> ET.ElementTree:
@@ -375,6 +524,7 @@ def build(names: list[str]) -> ET.ElementTree:
     if missing:
         raise SystemExit(f"drm-classes.txt lacks modelled classes {missing}")
     unmodelled = [n for n in names if n not in MODELLED]
+    _UNMODELLED[:] = unmodelled
 
     schema = xs("schema", elementFormDefault="unqualified", attributeFormDefault="unqualified")
     documentation(schema, SCHEMA_DOC)
@@ -415,8 +565,8 @@ def build(names: list[str]) -> ET.ElementTree:
     schema.append(ET.Comment(" What the top level holds; DRM containers hold the same and, as the validator "
                              "reads them, any modelled class. "))
     top = xs("choice", xs("group", schema, name="TopLevel"))
-    element(top, "Point")
-    element(top, "Colour_Table_Group")
+    for name in description.TOP_LEVEL:
+        element(top, name)
     for name in unmodelled:
         element(top, name, type="DRM_Container")
     flat_group(schema, "InsideContainer", "A container holds what the top level holds; the validator also checks "
@@ -425,16 +575,11 @@ def build(names: list[str]) -> ET.ElementTree:
     skipped = [(n, "DRM_Skipped") for n in unmodelled]
     flat_group(schema, "NotModelled", "DRM classes that SPEC 3 does not model, inside a modelled object: passed "
                "over.", skipped)
-    flat_group(schema, "NotModelledInLightRenderingProperties", "As NotModelled, without Cone_Directional_Light "
-               "and Blend_Directional_Light: skipping those would export a wrong light, so SPEC 3 makes them "
-               "errors here.", [m for m in skipped if m[0] not in NOT_SUPPORTED_IN_LRP])
+    flat_group(schema, "NotModelledInLightRenderingProperties", "As NotModelled, without the behaviours not "
+               "modelled yet: skipping those would export a wrong light, so they are errors here.",
+               [m for m in skipped if m[0] not in description.NOT_SUPPORTED])
     flat_group(schema, "AnyDRMClass", "Inside a passed-over subtree: any DRM class name, fields not checked.",
                [(n, "DRM_Skipped") for n in names])
-    flat_group(schema, "PointFree", "A Point's components whose count is free: its colours, and passed-over "
-               "classes.", [("Colour_Index", "Colour_Index"), ("Inline_Colour", "Inline_Colour")] + skipped)
-    flat_group(schema, "ColourTableOrNotModelled", "", [("Colour_Table", "Colour_Table")] + skipped)
-    flat_group(schema, "PrimitiveColourOrNotModelled", "", [("Primitive_Colour", "Primitive_Colour")] + skipped)
-
     # --- unmodelled classes
     container = xs("complexType", schema, name="DRM_Container")
     documentation(container, "A DRM class that SPEC 3 does not model, at the top level or in another such class: "
@@ -447,68 +592,19 @@ def build(names: list[str]) -> ET.ElementTree:
     others(passed, "AnyDRMClass")
     xs("anyAttribute", passed, processContents="skip")
 
-    # --- modelled classes
-    schema.append(ET.Comment(" The classes of SPEC 3. "))
-
-    def modelled(name: str, doc: str) -> ET.Element:
-        complex_type = xs("complexType", schema, name=name)
-        documentation(complex_type, doc)
-        return complex_type
-
-    t = modelled("Point", "One location, at most one Light_Rendering_Properties (none: not a light), its colours.")
-    any_order(t, [LOCATIONS], [("Light_Rendering_Properties",)], "PointFree")
-    object_attributes(t, "Point")
-
-    t = modelled("Location", "Location_3D, or LSR_3D_Location / CC_3D_Location in a transmittal of their srf.")
-    others(t, "NotModelled")
-    object_attributes(t, "Location")
-
-    t = modelled("Light_Rendering_Properties", "At most one directional behaviour: none is an omnidirectional "
-                 "light.")
-    any_order(t, [], [("Pyramid_Directional_Light",)], "NotModelledInLightRenderingProperties")
-    object_attributes(t, "Light_Rendering_Properties")
-
-    t = modelled("Pyramid_Directional_Light", "One Lobe_Data; at most one location (validated, not used).")
-    any_order(t, [("Lobe_Data",)], [LOCATIONS], "NotModelled")
-    object_attributes(t, "Pyramid_Directional_Light")
-
-    t = modelled("Lobe_Data", "Exactly two Reference_Vector (one of each type: the validator's).")
-    sequence = xs("sequence", t)
-    for _ in range(2):
-        others(sequence, "NotModelled")
-        element(sequence, "Reference_Vector")
-    others(sequence, "NotModelled")
-    object_attributes(t, "Lobe_Data")
-
-    t = modelled("Reference_Vector", "At most one location (validated, not used).")
-    any_order(t, [], [LOCATIONS], "NotModelled")
-    object_attributes(t, "Reference_Vector")
-
-    t = modelled("Colour_Index", "Associated to exactly one Colour_Table_Group (its id in associations).")
-    others(t, "NotModelled")
-    object_attributes(t, "Colour_Index")
-
-    t = modelled("Inline_Colour", "Exactly one Primitive_Colour.")
-    any_order(t, [("Primitive_Colour",)], [], "NotModelled")
-    object_attributes(t, "Inline_Colour")
-
-    t = modelled("Primitive_Colour", "At most one of each colour, at least one.")
-    any_order(t, [], [(name,) for name in COLOUR_DATA], "NotModelled", at_least_one=True)
-    object_attributes(t, "Primitive_Colour")
-
-    t = modelled("Colour_Data", "Ambient/Diffuse/Emissive/Specular_Colour: RGB (red, green, blue), CMY (cyan, "
-                 "magenta, yellow) or HSV (hue, saturation, value); which go with which colour_model is the "
-                 "validator's.")
-    others(t, "NotModelled")
-    object_attributes(t, "Colour_Data")
-
-    t = modelled("Colour_Table_Group", "One or more Colour_Table, in order.")
-    one_or_more(t, "Colour_Table", "NotModelled", "ColourTableOrNotModelled")
-    object_attributes(t, "Colour_Table_Group")
-
-    t = modelled("Colour_Table", "One or more Primitive_Colour, in order (exactly table_size: the validator's).")
-    one_or_more(t, "Primitive_Colour", "NotModelled", "PrimitiveColourOrNotModelled")
-    object_attributes(t, "Colour_Table")
+    # --- modelled classes, from the class description
+    schema.append(ET.Comment(" The modelled classes (sedris_light/model.py). "))
+    written = set()
+    for name in MODELLED:
+        type_name = TYPE_OF[name]
+        if type_name in written:
+            continue
+        written.add(type_name)
+        model = description.NODE_BY_CLASS[name]
+        complex_type = xs("complexType", schema, name=type_name)
+        documentation(complex_type, _class_doc(model))
+        content_model(schema, complex_type, model)
+        object_attributes(complex_type, type_name)
 
     ET.indent(schema, space="  ")
     return ET.ElementTree(schema)

@@ -310,28 +310,46 @@ class _Builder:
         return node
 
     def field_errors(self, exc: ValidationError, pointer: str, cls: str) -> None:
+        errors = exc.errors(include_url=False)
+        names = description.field_names(cls)
+        unknown = [str(e["loc"][0]) for e in errors if e["type"] == "extra_forbidden" and e["loc"]]
+        missing = {str(e["loc"][0]) for e in errors if e["type"] == "missing" and e["loc"]}
+        # A misspelt field is one mistake: the unknown name with a suggestion, not also a missing field.
+        suggestions = {}
+        for name in unknown:
+            near = nearest_name(name, [n for n in names if n in missing] or names)
+            if near is not None:
+                suggestions[name] = near
+                missing.discard(near)
         seen: set[tuple[str, str]] = set()
-        for error in exc.errors(include_url=False):
+        for error in errors:
             loc = [part for part in error["loc"] if not (isinstance(part, str) and part.startswith("SE_COLRMOD_"))]
             kind = error["type"]
             name = str(loc[0]) if loc else ""
             if kind == "missing" or kind == "union_tag_not_found":
-                missing = name or "colour_model"
+                if kind == "missing" and name not in missing:
+                    continue
                 code, where, message = "field-missing", f"{pointer}/fields", \
-                    f"{cls} requires field {missing!r}"
+                    f"{cls} requires field {name or 'colour_model'!r}"
             elif kind == "union_tag_invalid":
                 code, where = "field-enum", f"{pointer}/fields/colour_model"
-                message = f"colour_model: {_short(error['input'].get('colour_model'))} is not one of " \
-                          "SE_COLRMOD_RGB, SE_COLRMOD_CMY, SE_COLRMOD_HSV"
+                given = error["input"].get("colour_model")
+                message = f"colour_model: {_short(given)} is not one of SE_COLRMOD_RGB, SE_COLRMOD_CMY, SE_COLRMOD_HSV"
+                near = nearest_name(given, ("SE_COLRMOD_RGB", "SE_COLRMOD_CMY", "SE_COLRMOD_HSV")) \
+                    if type(given) is str else None
+                if near:
+                    message = f"colour_model: {_short(given)} is not a colour model; did you mean {near}?"
             elif kind == "extra_forbidden":
-                code, where, message = "field-unknown", f"{pointer}/fields/{_escape(name)}", \
-                    f"{cls} has no field {_short(name)}"
+                code, where = "field-unknown", f"{pointer}/fields/{_escape(name)}"
+                message = f"{cls} has no field {_short(name)}"
+                if name in suggestions:
+                    message += f"; did you mean {suggestions[name]}?"
             else:
                 overflow = kind == "float_type" and type(error.get("input")) is int  # an integer past float's range
                 code = ("field-enum" if kind == "literal_error" else
                         "field-range" if kind in _RANGE_ERRORS or overflow else "field-type")
                 where = f"{pointer}/fields/{_escape(name)}"
-                message = f"{name}: {error['msg']} (got {_short(error.get('input'))})"
+                message = _value_message(cls, name, kind, error, overflow)
             if (code, where) not in seen:
                 seen.add((code, where))
                 self.add(code, message, where)
@@ -399,6 +417,37 @@ assert all(spec.model.__new__ is object.__new__ for spec in _SPECS.values())
 _EMPTY: dict = {}
 _EMPTY_LIST: list = []
 _MALFORMED: list = []  # stands for associations that are not a list of ids (reported once, as object-invalid)
+
+
+def _value_message(cls: str, name: str, kind: str, error: dict, overflow: bool) -> str:
+    """A bad value in the product's words: the range as the DRM states it, the nearest enumerant."""
+    got = _short(error.get("input"))
+    if kind in _RANGE_ERRORS or overflow:
+        info = description.field_info(cls, name)
+        text = description.range_text(info) if info is not None else ""
+        unit = description.unit_text(info) if info is not None else ""
+        if text:
+            within = f"within {text}" if text.startswith(("[", "(")) else text
+            return f"{name} must be {within}{' ' + unit if unit else ''}; got {got}"
+        return f"{name} must be a finite number; got {got}"
+    if kind == "literal_error":
+        allowed = description.enumerants(cls, name)
+        given = error.get("input")
+        near = nearest_name(given, allowed) if type(given) is str else None
+        if near:
+            return f"{name}: {got} is not one of its names; did you mean {near}?"
+        if len(allowed) <= 4:
+            return f"{name}: {got} is not one of {', '.join(allowed)}"
+        return f"{name}: {got} is not one of its {len(allowed)} names"
+    return f"{name}: {error['msg']} (got {got})"
+
+
+def nearest_name(name: str, candidates) -> str | None:
+    """The candidate nearest to a misspelt ``name`` (difflib's ratio, case-insensitively), or None."""
+    import difflib
+    lowered = {c.lower(): c for c in candidates}
+    found = difflib.get_close_matches(name.lower(), list(lowered), n=1, cutoff=0.75)
+    return lowered[found[0]] if found else None
 
 
 def _cardinality(least: int, most: int | None) -> str:

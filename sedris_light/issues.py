@@ -51,7 +51,7 @@ CODES: dict[str, Code] = _codes(
     ("object-invalid", "error", "object", "An object is not shaped as the format says (not an object, no `class`, unknown member, `components` not a list, `id` not a string)."),
     ("class-unknown", "error", "object", "The class name is not a DRM 4.1 class; a near miss of a modelled class is suggested."),
     ("class-not-modelled", "warning", "object", "A DRM class that sedris-light does not model; containers are looked through for lights, other objects are skipped (one warning per class and file)."),
-    ("class-not-supported", "error", "object", "Cone_Directional_Light or Blend_Directional_Light: skipping them would export a wrong light."),
+    ("class-not-supported", "error", "object", "A light rendering behaviour that is not modelled yet (Volume_Light_Behaviour) inside a Light_Rendering_Properties: skipping it would export a wrong light."),
     ("component-unexpected", "error", "object", "A modelled class appears where the DRM does not allow it as a component."),
     ("component-count", "error", "object", "Too few or too many components of one class (e.g. a Point without its Location_3D)."),
     ("location-srf-mismatch", "error", "object", "LSR_3D_Location in a GEOCENTRIC_3D transmittal or CC_3D_Location in a LOCAL_SPACE_RECTANGULAR_3D one."),
@@ -73,6 +73,11 @@ CODES: dict[str, Code] = _codes(
     ("lobe-ill-conditioned", "warning", "lobe", "LIGHT_DIRECTION and VERTICAL_AXIS are within 1e-3 rad of parallel: the lobe's roll is ill-conditioned and the accuracy bound does not apply."),
     ("lobe-width-zero", "warning", "lobe", "A lobe width of 0: DRM 4.1 reads it as an empty lobe (DRM 4.0 and earlier read it as unbounded)."),
     ("lrp-multiple-directional", "error", "lobe", "More than one directional behaviour in one Light_Rendering_Properties."),
+    ("plane-offset-ignored", "warning", "lobe", "A Cone_Directional_Light's plane_angular_offset is set while has_plane is false: the offset is ignored."),
+    ("blend-planes-order", "error", "lobe", "A Blend_Directional_Light's lower plane is above its upper plane."),
+    ("blend-planes-outside", "error", "lobe", "A Blend_Directional_Light's plane offset is beyond half its lobe's vertical width: the planes must lie within the pyramid."),
+    ("vector-type", "error", "lobe", "A Reference_Vector of the wrong vector_type where one type is required (MOVEMENT_DIRECTION for a Moving_Light_Behaviour, LIGHT_DIRECTION for an Infinite_Light)."),
+    ("vector-location-missing", "error", "lobe", "A Reference_Vector that the DRM requires to have a Location_3D (of an Infinite_Light or a Moving_Light_Behaviour) has none."),
     # -- colours
     ("colour-mapping-empty", "error", "colour", "A colour_mapping set is empty."),
     ("colour-mapping-combined", "error", "colour", "Primary_ or Secondary_Light_Rendering_Behaviour combined with another member."),
@@ -86,6 +91,13 @@ CODES: dict[str, Code] = _codes(
     ("primitive-colour-empty", "error", "colour", "A Primitive_Colour with none of Ambient, Diffuse, Emissive, Specular colour."),
     ("minimum-above-full", "warning", "colour", "minimum_colour_intensity above the primary full intensity: the intensity rises away from the axis."),
     ("bidirectional-recipe", "warning", "colour", "The DRM's bi-directional recipe (both widths π, invisible_behind, a secondary colour): the secondary colour can never be seen."),
+    ("blend-secondary-missing", "warning", "colour", "A Blend_Directional_Light without a secondary colour: its lower section shows the primary colour."),
+    # -- time behaviours
+    ("flashing-duration", "error", "time", "A Flashing_Light_Behaviour whose duration is not less than its period."),
+    ("strobing-period-zero", "warning", "time", "A Strobing_Light_Behaviour with a period of 0: the light is steady."),
+    ("rotating-omnidirectional", "warning", "time", "A Rotating_Light_Behaviour on a light without a directional behaviour: nothing is seen to turn."),
+    # -- light sources
+    ("attenuation-zero", "error", "source", "A Positional_Light or Spot_Light whose three attenuation factors are all 0 (the attenuation 1/(a + b·d + c·d²) divides by zero)."),
     # -- information
     ("point-not-light", "info", "object", "A Point without Light_Rendering_Properties is not a light and is not exported."),
     # -- the tool itself

@@ -18,6 +18,7 @@ is one entry here (plus its evaluation and its USD mapping).
 from __future__ import annotations
 
 import math
+import typing
 from dataclasses import dataclass
 from typing import Annotated, Any, Callable, ClassVar, Literal, Union, get_type_hints
 
@@ -965,6 +966,81 @@ def _not_modelled_name(name: str) -> str:
     if name not in _NOT_MODELLED_SET:
         raise ValueError(f"{name!r} is not a DRM class that sedris-light passes over")
     return name
+
+
+def _field_models(cls_name: str) -> list:
+    annotation = FIELDS_BY_CLASS.get(cls_name)
+    if annotation is None:
+        return []
+    if isinstance(annotation, type):
+        return [annotation]
+    args = typing.get_args(annotation)
+    union = args[0] if args else annotation
+    return list(typing.get_args(union))
+
+
+@lru_cache(maxsize=None)
+def field_names(cls_name: str) -> tuple[str, ...]:
+    """Every field name a class may have (a colour: those of its three colour models)."""
+    names: dict[str, None] = {}
+    for fields_model in _field_models(cls_name):
+        names.update(dict.fromkeys(fields_model.model_fields))
+    return tuple(names)
+
+
+def field_info(cls_name: str, name: str):
+    for fields_model in _field_models(cls_name):
+        if name in fields_model.model_fields:
+            return fields_model.model_fields[name]
+    return None
+
+
+def enumerants(cls_name: str, name: str) -> tuple[str, ...]:
+    """The names an enumerated field takes (a set's members, for colour_mapping)."""
+    info = field_info(cls_name, name)
+    if info is None:
+        return ()
+    annotation = info.annotation
+    if typing.get_origin(annotation) is list:
+        (annotation,) = typing.get_args(annotation)
+    return tuple(str(v) for v in typing.get_args(annotation)) if typing.get_origin(annotation) is Literal else ()
+
+
+def _number_text(value: float) -> str:
+    for multiple, text in ((2.0, "2π"), (1.0, "π"), (0.5, "π/2"), (-1.0, "−π")):
+        if value == multiple * math.pi:
+            return text
+    return repr(float(value)) if value != int(value) else str(int(value))
+
+
+def range_text(info) -> str:
+    """A field's range as the DRM states it: ``[0, 2π]``, ``> 0``, ``≥ 0``; empty when it has none."""
+    lower = upper = None
+    lower_open = upper_open = False
+    for item in info.metadata:
+        if getattr(item, "ge", None) is not None:
+            lower = item.ge
+        if getattr(item, "gt", None) is not None:
+            lower, lower_open = item.gt, True
+        if getattr(item, "le", None) is not None:
+            upper = item.le
+        if getattr(item, "lt", None) is not None:
+            upper, upper_open = item.lt, True
+    if lower is not None and upper is not None:
+        return (f"{'(' if lower_open else '['}{_number_text(lower)}, {_number_text(upper)}"
+                f"{')' if upper_open else ']'}")
+    if lower is not None:
+        return f"{'>' if lower_open else '≥'} {_number_text(lower)}"
+    if upper is not None:
+        return f"{'<' if upper_open else '≤'} {_number_text(upper)}"
+    return ""
+
+
+def unit_text(info) -> str:
+    for item in info.metadata:
+        if isinstance(item, Unit):
+            return item.symbol
+    return ""
 
 
 _MODELLED_SET = frozenset(MODELLED)

@@ -43,12 +43,17 @@ def test_every_rule_has_a_failing_case():
     assert not missing, f"codes without a case: {sorted(missing)}"
 
 
-def test_committed_cases_are_current(tmp_path):
-    """The files in tests/cases are exactly what tests/cases/make_cases.py writes."""
-    before = {p.relative_to(CASES): p.read_bytes() for p in CASES.rglob("*") if p.is_file() and p.suffix != ".py"}
-    subprocess.run([sys.executable, str(CASES / "make_cases.py")], check=True, capture_output=True)
-    after = {p.relative_to(CASES): p.read_bytes() for p in CASES.rglob("*") if p.is_file() and p.suffix != ".py"}
-    assert before == after
+def test_committed_cases_are_current():
+    """The case files in tests/cases are exactly what tests/cases/make_cases.py writes (compared in memory)."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("make_cases", CASES / "make_cases.py")
+    make_cases = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(make_cases)
+    wanted = make_cases.render()
+    committed = {str(p.relative_to(CASES)): p.read_bytes() for folder in ("invalid", "warning")
+                 for p in (CASES / folder).glob("*.*") if p.suffix in (".json", ".xml")}
+    committed["expected.json"] = (CASES / "expected.json").read_bytes()
+    assert committed == wanted
 
 
 @pytest.mark.parametrize("sample", SAMPLES, ids=lambda p: p.name)

@@ -8,7 +8,7 @@ ROOT = Path(__file__).parents[1]
 
 def test_issues_md_is_generated_from_the_registry():
     assert (ROOT / "docs" / "ISSUES.md").read_text() == render_markdown(), \
-        "regenerate: python -m sedris_light.schema_files"
+        "regenerate: python schemas/regenerate.py"
 
 
 def test_every_code_is_listed_once():

@@ -3,7 +3,7 @@ import json
 
 import pytest
 
-from sedris_light import drm
+from sedris_light import drm, model
 from sedris_light.api import check_bytes
 
 
@@ -12,7 +12,7 @@ from sedris_light.api import check_bytes
                                         ("Colour_Indx", "Colour_Index"), ("Banana", None),
                                         ("Pyramid_Directional_Lite", None)])  # three edits: too far
 def test_suggestion_within_two_edits(name, hint):
-    assert drm.suggest(name) == hint
+    assert model.suggest_class(name) == hint
 
 
 def test_message_carries_the_suggestion(seed_tree):
@@ -23,8 +23,9 @@ def test_message_carries_the_suggestion(seed_tree):
 
 
 def test_classification():
-    assert drm.classify("Point") == "modelled"
-    assert drm.classify("Cone_Directional_Light") == "not-supported"
-    assert drm.classify("Flashing_Light_Behaviour") == "not-modelled"
-    assert drm.classify("Conical_Directional_Light") == "unknown"  # not a DRM name (drm-reference.md section 2)
+    assert model.classify("Point") == "modelled"
+    assert model.classify("Cone_Directional_Light") == "modelled"
+    assert model.classify("Volume_Light_Behaviour") == "not-supported"
+    assert model.classify("Aggregate_Geometry") == "not-modelled"
+    assert model.classify("Conical_Directional_Light") == "unknown"  # not a DRM name (drm-reference.md section 2)
     assert len(drm.drm_class_names()) > 290

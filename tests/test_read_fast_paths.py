@@ -73,10 +73,16 @@ def test_documents_that_are_not_plain_read_as_before(snippet, monkeypatch):
 def test_built_model_equals_its_validation(path):
     transmittal = api.check_file(path).transmittal
     again = Transmittal.model_validate(transmittal.model_dump(by_alias=True))
-    # The one thing validation cannot know: where each Point sits in its file.
+    # The one thing validation cannot know: where each Point (behaviour, source) sits in its file.
     assert [p.pointer for p in again.points] == [""] * len(transmittal.points)
-    for validated, built in zip(again.points, transmittal.points):
-        object.__setattr__(validated, "__pydantic_private__", {"_pointer": built.pointer})
+
+    def copy_pointers(validated, built):
+        if getattr(built, "__pydantic_private__", None):
+            object.__setattr__(validated, "__pydantic_private__", dict(built.__pydantic_private__))
+        for v, b in zip(getattr(validated, "components", []), getattr(built, "components", [])):
+            copy_pointers(v, b)
+    for validated, built in zip(again.objects, transmittal.objects):
+        copy_pointers(validated, built)
     assert again == transmittal
     if not path.name.startswith("aggregate"):  # no containers: each Point's pointer is its place among the objects
         assert [p.pointer for p in transmittal.points] == [f"/objects/{i}" for i, o in enumerate(transmittal.objects)

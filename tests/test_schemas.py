@@ -17,7 +17,7 @@ SAMPLE = json.loads((ROOT / "samples" / "pyramid-example-1.json").read_text())
 
 
 def test_committed_schema_is_generated_from_the_models():
-    assert SCHEMA == json_schema(), "regenerate: python -m sedris_light.schema_files"
+    assert SCHEMA == json_schema(), "regenerate: python schemas/regenerate.py"
 
 
 def test_schema_is_a_valid_json_schema():

@@ -159,10 +159,10 @@ ACCEPTED_STRUCTURES = {
         _doc('<Point><Location_3D coordinates="0 0 0"><LSR_3D_Location_Control_Link x="1"/></Location_3D>'
              "<Classification_Data><Property_Value a=\"b\"><Point weird=\"1\"/></Property_Value>"
              "</Classification_Data>"
-             "<Light_Rendering_Properties><Flashing_Light_Behaviour period=\"1.0\"/>"
-             "<Light_Rendering_Properties_Control_Link/></Light_Rendering_Properties>"
-             f"<Cone_Directional_Light/>{COLOUR}</Point>"),
-    "a cone light at the top level is a container": _doc("<Cone_Directional_Light/>"),
+             "<Light_Rendering_Properties><Light_Rendering_Properties_Control_Link/>"
+             "</Light_Rendering_Properties>"
+             f"<Translation_Control_Link/>{COLOUR}</Point>"),
+    "an unmodelled class at the top level is a container": _doc("<Aggregate_Geometry/>"),
     "whitespace between elements": _doc('\n  <Point>\n    <Location_3D coordinates="0 0 0"/>\n  </Point>\n'),
 }
 
@@ -322,7 +322,8 @@ VALUE_CASES = [
     (LRP, "display_type", "SE_PTLTDISPTYP_RASTER ", False),
     (LRP, "display_type", "0", False),
     (RV, "vector_type", "LIGHT_DIRECTION", False),
-    (RV, "vector_type", "SE_REFVEC_FACE_NORMAL", False),  # a DRM type, but never in a Lobe_Data
+    (RV, "vector_type", "SE_REFVEC_FACE_NORMAL", True),  # a DRM type: where it stands is the validator's rule
+    (RV, "vector_type", "SE_REFVEC_LIGHT_DIRECTIONS", False),
     (RV, "vector_type", "6", False),
     (EC, "colour_model", "SE_COLRMOD_RGBA", False),
     (EC, "colour_model", "3", False),

@@ -106,6 +106,36 @@ SECONDARY = {"class": "Inline_Colour", "fields": {"colour_mapping": ["Secondary_
                  {"class": "Emissive_Colour", "fields": {"colour_model": "SE_COLRMOD_RGB", "red": 0.0, "green": 1.0,
                                                          "blue": 0.0}}]}]}
 
+FLASHING = {"class": "Flashing_Light_Behaviour", "fields": {"period": 1.0, "duration": 0.5}}
+MOVEMENT = {"class": "Reference_Vector", "fields": {"vector_type": "SE_REFVEC_MOVEMENT_DIRECTION",
+                                                    "unit_vector": [1.0, 0.0, 0.0]},
+            "components": [{"class": "Location_3D", "fields": {"coordinates": [0.0, 0.0, 0.0]}}]}
+MOVING = {"class": "Moving_Light_Behaviour", "fields": {"speed": 1.0}, "components": [MOVEMENT]}
+
+
+def _rgb(r, g, b):
+    return {"colour_model": "SE_COLRMOD_RGB", "red": r, "green": g, "blue": b}
+
+
+SOURCE_COLOURS = [{"class": "Ambient_Colour", "fields": _rgb(0.1, 0.1, 0.1)},
+                  {"class": "Diffuse_Colour", "fields": _rgb(1.0, 0.9, 0.8)},
+                  {"class": "Specular_Colour", "fields": _rgb(1.0, 1.0, 1.0)}]
+POSITIONAL = {"class": "Positional_Light", "id": "lamp",
+              "fields": {"radius": 50.0, "constant_attenuation_factor": 1.0, "linear_attenuation_factor": 0.0,
+                         "quadratic_attenuation_factor": 0.01},
+              "components": [{"class": "Location_3D", "fields": {"coordinates": [0.0, 0.0, 10.0]}}] + SOURCE_COLOURS}
+INFINITE_VECTOR = {"class": "Reference_Vector", "fields": {"vector_type": "SE_REFVEC_LIGHT_DIRECTION",
+                                                           "unit_vector": [0.0, 0.6, -0.8]},
+                   "components": [{"class": "Location_3D", "fields": {"coordinates": [0.0, 0.0, 0.0]}}]}
+INFINITE = {"class": "Infinite_Light", "id": "sun", "components": [INFINITE_VECTOR] + SOURCE_COLOURS}
+
+
+def add_object(obj):
+    def mutate(t):
+        t["objects"].append(copy.deepcopy(obj))
+    return mutate
+
+
 # name: (mutation, [(code, pointer), ...], encodings)
 INVALID = {
     "format-wrong": (lambda t: t.update(format="sedris-light/2"), [("format-invalid", "/format")]),
@@ -164,10 +194,84 @@ INVALID = {
     "id-duplicate": (set_member(CTG, "id", "L"), [("id-duplicate", CTG)]),
     "class-misspelt": (set_class(PDL, "Pyramid_Directional_Lite"), [("class-unknown", PDL)]),
     "class-unknown": (set_class(IC, "Banana"), [("class-unknown", IC)]),
-    "cone-directional": (set_class(PDL, "Cone_Directional_Light"), [("class-not-supported", PDL)]),
+    "volume-behaviour": (add_component(LRP, {"class": "Volume_Light_Behaviour"}),
+                         [("class-not-supported", LRP + "/components/1")]),
+    "pyramid-and-blend": (add_component(LRP, {"class": "Blend_Directional_Light", "components": [at(BASE, LOBE)]}),
+                          [("lrp-multiple-directional", LRP)]),
+    "cone-offset-range": (both(set_class(PDL, "Cone_Directional_Light"), setf(PDL, "has_plane", True),
+                               setf(PDL, "plane_angular_offset", 3.5)),
+                          [("field-range", PDL + "/fields/plane_angular_offset")]),
+    "cone-has-plane-not-boolean": (both(set_class(PDL, "Cone_Directional_Light"), setf(PDL, "has_plane", 1)),
+                                   [("field-type", PDL + "/fields/has_plane")]),
+    "blend-pyramid-field": (set_class(PDL, "Blend_Directional_Light"),
+                            [("field-unknown", PDL + "/fields/use_full_intensity")]),
+    "blend-planes-order": (both(set_member(PDL, "class", "Blend_Directional_Light"),
+                                set_member(PDL, "fields", {"upper_plane_angular_offset": -0.1,
+                                                           "lower_plane_angular_offset": 0.1})),
+                           [("blend-planes-order", PDL)]),
+    "blend-planes-outside": (both(set_member(PDL, "class", "Blend_Directional_Light"),
+                                  set_member(PDL, "fields", {"upper_plane_angular_offset": 0.6,
+                                                             "lower_plane_angular_offset": -0.1})),
+                             [("blend-planes-outside", PDL)]),
+    "blend-offset-range": (both(set_member(PDL, "class", "Blend_Directional_Light"),
+                                set_member(PDL, "fields", {"lower_plane_angular_offset": -4.0})),
+                           [("field-range", PDL + "/fields/lower_plane_angular_offset")]),
+    "flashing-duration": (add_component(LRP, {"class": "Flashing_Light_Behaviour",
+                                              "fields": {"period": 1.0, "duration": 1.0}}),
+                          [("flashing-duration", LRP + "/components/1")]),
+    "flashing-period-zero": (add_component(LRP, {"class": "Flashing_Light_Behaviour",
+                                                 "fields": {"period": 0.0, "duration": 0.5}}),
+                             [("field-range", LRP + "/components/1/fields/period")]),
+    "flashing-period-missing": (add_component(LRP, {"class": "Flashing_Light_Behaviour",
+                                                    "fields": {"duration": 0.5}}),
+                                [("field-missing", LRP + "/components/1/fields")]),
+    "flashing-twice": (both(add_component(LRP, FLASHING), add_component(LRP, FLASHING)),
+                       [("component-count", LRP)]),
+    "strobing-delay-negative": (add_component(LRP, {"class": "Strobing_Light_Behaviour",
+                                                    "fields": {"period": 2.0, "delay": -1.0}}),
+                                [("field-range", LRP + "/components/1/fields/delay")]),
+    "rotating-period-zero": (add_component(LRP, {"class": "Rotating_Light_Behaviour", "fields": {"period": 0.0}}),
+                             [("field-range", LRP + "/components/1/fields/period")]),
+    "moving-speed-negative": (add_component(LRP, dict(MOVING, fields={"speed": -1.0})),
+                              [("field-range", LRP + "/components/1/fields/speed")]),
+    "moving-vector-type": (add_component(LRP, dict(MOVING, components=[
+                               dict(MOVEMENT, fields={"vector_type": "SE_REFVEC_LIGHT_DIRECTION",
+                                                      "unit_vector": [1.0, 0.0, 0.0]})])),
+                           [("vector-type", LRP + "/components/1")]),
+    "moving-vector-location-missing": (add_component(LRP, dict(MOVING, components=[
+                                           {"class": "Reference_Vector", "fields": MOVEMENT["fields"]}])),
+                                       [("vector-location-missing", LRP + "/components/1/components/0")]),
+    "moving-vector-missing": (add_component(LRP, dict(MOVING, components=[])), [("component-count", LRP + "/components/1")]),
+    "positional-attenuation-zero": (add_object(dict(POSITIONAL, fields=dict(POSITIONAL["fields"],
+                                                                             constant_attenuation_factor=0.0,
+                                                                             quadratic_attenuation_factor=0.0))),
+                                    [("attenuation-zero", "/objects/2")]),
+    "positional-radius-negative": (add_object(dict(POSITIONAL, fields=dict(POSITIONAL["fields"], radius=-1.0))),
+                                   [("field-range", "/objects/2/fields/radius")]),
+    "positional-radius-missing": (add_object(dict(POSITIONAL, fields={k: v for k, v in POSITIONAL["fields"].items()
+                                                                      if k != "radius"})),
+                                  [("field-missing", "/objects/2/fields")]),
+    "positional-diffuse-missing": (add_object(dict(POSITIONAL, components=[c for c in POSITIONAL["components"]
+                                                                           if c["class"] != "Diffuse_Colour"])),
+                                   [("component-count", "/objects/2")]),
+    "positional-two-locations": (add_object(dict(POSITIONAL, components=[at(BASE, LOC)] + POSITIONAL["components"])),
+                                 [("component-count", "/objects/2")]),
+    "spot-lobe-missing": (add_object(dict(POSITIONAL, **{"class": "Spot_Light"})), [("component-count", "/objects/2")]),
+    "spot-drop-off-negative": (add_object(dict(POSITIONAL, **{"class": "Spot_Light"},
+                                               fields=dict(POSITIONAL["fields"], horizontal_drop_off_rate=-0.5),
+                                               components=POSITIONAL["components"] + [at(BASE, LOBE)])),
+                               [("field-range", "/objects/2/fields/horizontal_drop_off_rate")]),
+    "infinite-vector-location-missing": (add_object(dict(INFINITE, components=[
+                                             {"class": "Reference_Vector", "fields": INFINITE_VECTOR["fields"]}]
+                                             + SOURCE_COLOURS)),
+                                         [("vector-location-missing", "/objects/2/components/0")]),
+    "infinite-vector-type": (add_object(dict(INFINITE, components=[
+                                 dict(INFINITE_VECTOR, fields={"vector_type": "SE_REFVEC_VERTICAL_AXIS",
+                                                               "unit_vector": [0.0, 0.0, 1.0]})] + SOURCE_COLOURS)),
+                             [("vector-type", "/objects/2")]),
+    "infinite-boolean-wrong": (add_object(dict(INFINITE, fields={"apply_to_children": "SE_TRUE"})),
+                               [("field-type", "/objects/2/fields/apply_to_children")], ("json",)),
     "two-directional": (add_component(LRP, at(BASE, PDL)), [("lrp-multiple-directional", LRP)]),
-    "pyramid-and-blend": (add_component(LRP, {"class": "Blend_Directional_Light"}),
-                          [("class-not-supported", LRP + "/components/1"), ("lrp-multiple-directional", LRP)]),
     "point-without-location": (drop_component(LOC), [("component-count", P)]),
     "point-two-locations": (add_component(P, at(BASE, LOC)), [("component-count", P)]),
     "lobe-in-point": (add_component(P, at(BASE, LOBE)), [("component-unexpected", P)]),
@@ -210,9 +314,18 @@ WARNING = {
                            [("minimum-above-full", PDL + "/fields/minimum_colour_intensity")]),
     "bidirectional-recipe": (both(setf(LOBE, "horizontal_width", math.pi), setf(LOBE, "vertical_width", math.pi),
                                   setf(PDL, "invisible_behind", True)), [("bidirectional-recipe", P)]),
-    "unmodelled-behaviour": (add_component(LRP, {"class": "Flashing_Light_Behaviour",
-                                                 "fields": {"period": 1.0}}),
+    "unmodelled-behaviour": (add_component(LRP, {"class": "Light_Rendering_Properties_Control_Link"}),
                              [("class-not-modelled", LRP + "/components/1")]),
+    "plane-offset-ignored": (both(set_class(PDL, "Cone_Directional_Light"), setf(PDL, "plane_angular_offset", 0.1)),
+                             [("plane-offset-ignored", PDL + "/fields/plane_angular_offset")]),
+    "blend-secondary-missing": (both(set_member(PDL, "class", "Blend_Directional_Light"),
+                                     set_member(PDL, "fields", {}), drop_component(IC)),
+                                [("blend-secondary-missing", P)]),
+    "strobing-period-zero": (add_component(LRP, {"class": "Strobing_Light_Behaviour", "fields": {"period": 0.0}}),
+                             [("strobing-period-zero", LRP + "/components/1/fields/period")]),
+    "rotating-omnidirectional": (both(drop_component(PDL), add_component(LRP, {"class": "Rotating_Light_Behaviour",
+                                                                              "fields": {"period": 30.0}})),
+                                 [("rotating-omnidirectional", LRP + "/components/0")]),
     "point-not-light": (lambda t: t["objects"].insert(1, {"class": "Point", "components": [at(BASE, LOC)]}),
                         [("point-not-light", "/objects/1")]),
 }
@@ -251,14 +364,11 @@ def special(name: str, encoding: str, tree: dict) -> bytes | None:
     return None
 
 
-def write_all() -> dict[str, dict]:
+def render() -> dict[str, bytes]:
+    """Every case file by its path under tests/cases (``expected.json`` included): what the folder must hold."""
+    files: dict[str, bytes] = {}
     expected: dict[str, dict] = {}
     for folder, table, valid in (("invalid", INVALID, False), ("warning", WARNING, True)):
-        out = HERE / folder
-        out.mkdir(exist_ok=True)
-        for old in out.glob("*.*"):
-            if old.suffix in (".json", ".xml") and old.name != "expected.json":
-                old.unlink()
         for name, entry in table.items():
             mutate, issues = entry[0], entry[1]
             encodings = entry[2] if len(entry) > 2 else ("json", "xml")
@@ -270,10 +380,23 @@ def write_all() -> dict[str, dict]:
                 if data is None:
                     data = (json.dumps(tree, indent=1) + "\n").encode() if encoding == "json" else xml_format.write(tree)
                 filename = f"{name}.{encoding}"
-                (out / filename).write_bytes(data)
+                files[f"{folder}/{filename}"] = data
                 expected[f"{folder}/{filename}"] = {"valid": valid, "issues": [list(i) for i in issues]}
-    (HERE / "expected.json").write_text(json.dumps(expected, indent=1, sort_keys=True) + "\n")
-    return expected
+    files["expected.json"] = (json.dumps(expected, indent=1, sort_keys=True) + "\n").encode()
+    return files
+
+
+def write_all() -> dict[str, bytes]:
+    """Write :func:`render`'s files, removing case files it no longer makes."""
+    files = render()
+    for folder in ("invalid", "warning"):
+        (HERE / folder).mkdir(exist_ok=True)
+        for old in (HERE / folder).glob("*.*"):
+            if old.suffix in (".json", ".xml") and f"{folder}/{old.name}" not in files:
+                old.unlink()
+    for name, data in files.items():
+        (HERE / name).write_bytes(data)
+    return files
 
 
 if __name__ == "__main__":

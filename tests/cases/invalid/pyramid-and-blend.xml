@@ -9,7 +9,12 @@
           <Reference_Vector vector_type="SE_REFVEC_VERTICAL_AXIS" unit_vector="0 0 1"/>
         </Lobe_Data>
       </Pyramid_Directional_Light>
-      <Blend_Directional_Light/>
+      <Blend_Directional_Light>
+        <Lobe_Data horizontal_width="1.04" vertical_width="1.04">
+          <Reference_Vector vector_type="SE_REFVEC_LIGHT_DIRECTION" unit_vector="1 0 0"/>
+          <Reference_Vector vector_type="SE_REFVEC_VERTICAL_AXIS" unit_vector="0 0 1"/>
+        </Lobe_Data>
+      </Blend_Directional_Light>
     </Light_Rendering_Properties>
     <Colour_Index associations="palette" colour_mapping="Primary_Light_Rendering_Behaviour" index="1" intensity_level="0.9"/>
     <Inline_Colour colour_mapping="Secondary_Light_Rendering_Behaviour">

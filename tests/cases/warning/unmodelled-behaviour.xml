@@ -9,7 +9,7 @@
           <Reference_Vector vector_type="SE_REFVEC_VERTICAL_AXIS" unit_vector="0 0 1"/>
         </Lobe_Data>
       </Pyramid_Directional_Light>
-      <Flashing_Light_Behaviour period="1.0"/>
+      <Light_Rendering_Properties_Control_Link/>
     </Light_Rendering_Properties>
     <Colour_Index associations="palette" colour_mapping="Primary_Light_Rendering_Behaviour" index="1" intensity_level="0.9"/>
     <Inline_Colour colour_mapping="Secondary_Light_Rendering_Behaviour">

@@ -3,7 +3,7 @@
   <Point id="L">
     <Location_3D coordinates="0.0 0.0 0.0"/>
     <Light_Rendering_Properties>
-      <Cone_Directional_Light use_full_intensity="SE_FALSE" minimum_colour_intensity="0.0" invisible_behind="SE_FALSE">
+      <Cone_Directional_Light use_full_intensity="SE_FALSE" minimum_colour_intensity="0.0" invisible_behind="SE_FALSE" has_plane="SE_TRUE" plane_angular_offset="3.5">
         <Lobe_Data horizontal_width="1.04" vertical_width="1.04">
           <Reference_Vector vector_type="SE_REFVEC_LIGHT_DIRECTION" unit_vector="1 0 0"/>
           <Reference_Vector vector_type="SE_REFVEC_VERTICAL_AXIS" unit_vector="0 0 1"/>
