@@ -186,7 +186,7 @@ REAL_TYPES = {
     (-math.pi, math.pi): "PlaneOffset",
 }
 ENUM_TYPES = {"SE_PTLTDISPTYP_RASTER": "PointLightDisplayType", "SE_REFVEC_CAMERA_FORWARD_AXIS": "ReferenceVectorType",
-              "SE_COLRMOD_RGB": "ColourModel"}
+              "SE_COLRMOD_RGB": "ColourModel", "SE_COLRMOD_CMY": "ColourModel", "SE_COLRMOD_HSV": "ColourModel"}
 
 
 def _bounds(info) -> tuple[float | None, float | None]:
@@ -204,8 +204,6 @@ def _bounds(info) -> tuple[float | None, float | None]:
 def simple_type(name: str, info) -> str:
     """The simple type of one field, from its annotation and metadata in the class description."""
     annotation = info.annotation
-    if name == "colour_mapping":
-        return "ColourMapping"
     if annotation is bool:
         return "Boolean"
     if annotation is int:
@@ -213,12 +211,10 @@ def simple_type(name: str, info) -> str:
     if annotation is float:
         return REAL_TYPES[_bounds(info)]
     if typing.get_origin(annotation) is list:
-        return "Vector3"
+        (item,) = typing.get_args(annotation)
+        return "ColourMapping" if typing.get_origin(item) is typing.Literal else "Vector3"
     if typing.get_origin(annotation) is typing.Literal:
-        values = typing.get_args(annotation)
-        if name == "colour_model":
-            return "ColourModel"
-        return ENUM_TYPES[values[0]]
+        return ENUM_TYPES[typing.get_args(annotation)[0]]
     raise SystemExit(f"no XSD type for field {name}: {annotation!r}")
 
 
@@ -249,7 +245,8 @@ def class_fields(cls_name: str) -> list[tuple[str, str, bool, str | None]]:
         for name, info in model.model_fields.items():
             if name in out:
                 continue
-            required = info.is_required() and (len(models) == 1 or name == "colour_model")
+            # In a union of field models, only the discriminator (present in every member) is required.
+            required = info.is_required() and (len(models) == 1 or all(name in m.model_fields for m in models))
             out[name] = (name, simple_type(name, info), required,
                          None if info.is_required() else _default_text(info.default))
     return list(out.values())

@@ -19,7 +19,7 @@ from pydantic import BaseModel, TypeAdapter, ValidationError
 from . import model as description
 from .issues import Issue, make_issue
 from .issues import escape_token as _escape
-from .model import FIELDS_BY_CLASS, FORMAT, MAX_NAME_LENGTH, NODE_BY_CLASS, SRFS, ColourTableGroup, Transmittal
+from .model import FIELDS_BY_CLASS, FORMAT, MAX_NAME_LENGTH, NODE_BY_CLASS, SRFS, Transmittal
 
 #: Deepest object nesting accepted (real transmittals nest about ten levels; DRM aggregates add a few).
 MAX_DEPTH = 64
@@ -63,10 +63,11 @@ class _Registered:
 
 
 @dataclass
-class _PendingIndex:
+class _PendingAssociation:
     pointer: str
     associations: list[str]
-    index: int | None
+    model: Any
+    fields: Any
 
 
 @dataclass
@@ -74,7 +75,7 @@ class _Builder:
     issues: list[Issue] = field(default_factory=list)
     srf: str = "LOCAL_SPACE_RECTANGULAR_3D"
     ids: dict[str, _Registered] = field(default_factory=dict)
-    pending: list[_PendingIndex] = field(default_factory=list)
+    pending: list[_PendingAssociation] = field(default_factory=list)
     warned: set[str] = field(default_factory=set)
     members: int = 0
     top: list[Any] = field(default_factory=list)
@@ -115,7 +116,7 @@ class _Builder:
             objects = []
         for i, raw in enumerate(objects):
             self.container_item(raw, f"/objects/{i}", 1, at_top=True)
-        self.resolve_colour_indices()
+        self.resolve_associations()
         if any(i.severity == "error" for i in self.issues):
             return None
         return _construct(Transmittal, {"format": FORMAT, "name": name, "srf": self.srf, "objects": self.top})
@@ -289,8 +290,7 @@ class _Builder:
                 self.add("association-count", f"a {cls} is associated to exactly 1 {spec.associated_to}, this one "
                          f"to {len(associations)}", pointer)
                 ok = False
-            if fields is not None:
-                self.pending.append(_PendingIndex(pointer, associations, getattr(fields, "index", None)))
+            self.pending.append(_PendingAssociation(pointer, associations, spec.model, fields))
         if fields is not None:
             outcome = spec.model.check(self.add, pointer, fields, children)
             if outcome is False:
@@ -311,6 +311,8 @@ class _Builder:
 
     def field_errors(self, exc: ValidationError, pointer: str, cls: str) -> None:
         errors = exc.errors(include_url=False)
+        for error in errors:  # a colour's errors are located under its model's tag: drop it
+            error["loc"] = [part for part in error["loc"] if part not in description.COLOUR_MODELS]
         names = description.field_names(cls)
         unknown = [str(e["loc"][0]) for e in errors if e["type"] == "extra_forbidden" and e["loc"]]
         missing = {str(e["loc"][0]) for e in errors if e["type"] == "missing" and e["loc"]}
@@ -323,22 +325,22 @@ class _Builder:
                 missing.discard(near)
         seen: set[tuple[str, str]] = set()
         for error in errors:
-            loc = [part for part in error["loc"] if not (isinstance(part, str) and part.startswith("SE_COLRMOD_"))]
+            loc = error["loc"]
             kind = error["type"]
             name = str(loc[0]) if loc else ""
             if kind == "missing" or kind == "union_tag_not_found":
                 if kind == "missing" and name not in missing:
                     continue
                 code, where, message = "field-missing", f"{pointer}/fields", \
-                    f"{cls} requires field {name or 'colour_model'!r}"
+                    f"{cls} requires field {name or description.COLOUR_MODEL_FIELD!r}"
             elif kind == "union_tag_invalid":
-                code, where = "field-enum", f"{pointer}/fields/colour_model"
-                given = error["input"].get("colour_model")
-                message = f"colour_model: {_short(given)} is not one of SE_COLRMOD_RGB, SE_COLRMOD_CMY, SE_COLRMOD_HSV"
-                near = nearest_name(given, ("SE_COLRMOD_RGB", "SE_COLRMOD_CMY", "SE_COLRMOD_HSV")) \
-                    if type(given) is str else None
+                tag, models = description.COLOUR_MODEL_FIELD, description.COLOUR_MODELS
+                code, where = "field-enum", f"{pointer}/fields/{tag}"
+                given = error["input"].get(tag)
+                message = f"{tag}: {_short(given)} is not one of {', '.join(models)}"
+                near = nearest_name(given, models) if type(given) is str else None
                 if near:
-                    message = f"colour_model: {_short(given)} is not a colour model; did you mean {near}?"
+                    message = f"{tag}: {_short(given)} is not one of its names; did you mean {near}?"
             elif kind == "extra_forbidden":
                 code, where = "field-unknown", f"{pointer}/fields/{_escape(name)}"
                 message = f"{cls} has no field {_short(name)}"
@@ -356,21 +358,19 @@ class _Builder:
 
     # ------------------------------------------------------------------ across objects
 
-    def resolve_colour_indices(self) -> None:
+    def resolve_associations(self) -> None:
         for pending in self.pending:
+            wanted = pending.model.ASSOCIATED_TO
             for j, ref in enumerate(pending.associations):
                 target = self.ids.get(ref)
                 where = f"{pending.pointer}/associations/{j}"
                 if target is None:
                     self.add("association-unresolved", f"no object has id {_short(ref)}", where)
-                elif target.cls != "Colour_Table_Group":
-                    self.add("association-class", f"{_short(ref)} is a {target.cls}; a Colour_Index is associated "
-                             "to a Colour_Table_Group", where)
-                elif isinstance(target.node, ColourTableGroup) and pending.index is not None:
-                    size = target.node.fields.table_size
-                    if pending.index > size:
-                        self.add("colour-index-range", f"index {_short(pending.index)} is beyond table_size {size} of "
-                                 f"{_short(ref)}", f"{pending.pointer}/fields/index")
+                elif target.cls != wanted:
+                    self.add("association-class", f"{_short(ref)} is a {target.cls}; a {pending.model.drm_class} is "
+                             f"associated to a {wanted}", where)
+                else:
+                    pending.model.check_association(self.add, pending.pointer, pending.fields, target.node, ref)
 
 
 @dataclass(frozen=True)

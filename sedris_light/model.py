@@ -194,8 +194,11 @@ class HSVColourFields(_Fields):
     value: UnitInterval
 
 
+#: The field that tells the three colour models apart.
+COLOUR_MODEL_FIELD = "colour_model"
+COLOUR_MODELS = ("SE_COLRMOD_RGB", "SE_COLRMOD_CMY", "SE_COLRMOD_HSV")
 ColourDataFields = Annotated[Union[RGBColourFields, CMYColourFields, HSVColourFields],
-                             Field(discriminator="colour_model")]
+                             Field(discriminator=COLOUR_MODEL_FIELD)]
 
 
 class ColourTableGroupFields(_Fields):
@@ -243,6 +246,11 @@ class DRMObject(BaseModel):
     def check(cls, report: Report, pointer: str, fields: Any, children: list[Child]) -> Any:
         """The rules local to the class, on valid fields and checked components: False when the object is
         invalid, replacement fields (a rule may normalise values), or None."""
+        return None
+
+    @classmethod
+    def check_association(cls, report: Report, pointer: str, fields: Any, target: Any, target_id: str) -> None:
+        """The rules across a resolved association (``target`` is the associated node, None when it has errors)."""
         return None
 
     def component(self, model: type):
@@ -646,6 +654,16 @@ class ColourIndex(DRMObject):
     @classmethod
     def check(cls, report, pointer, fields, children):
         return None if check_colour_mapping(report, pointer, fields.colour_mapping) else False
+
+    @classmethod
+    def check_association(cls, report: Report, pointer: str, fields: Any, target: Any, target_id: str) -> None:
+        """The rule across the association, once it resolves: the index lies within the group's tables."""
+        if fields is None or target is None:
+            return
+        size = target.fields.table_size
+        if fields.index > size:
+            report("colour-index-range", f"index {fields.index!r} is beyond table_size {size} of {target_id!r}",
+                   f"{pointer}/fields/index")
 
 
 @modelled

@@ -322,7 +322,7 @@ VALUE_CASES = [
     (LRP, "display_type", "SE_PTLTDISPTYP_RASTER ", False),
     (LRP, "display_type", "0", False),
     (RV, "vector_type", "LIGHT_DIRECTION", False),
-    (RV, "vector_type", "SE_REFVEC_FACE_NORMAL", True),  # a DRM type: where it stands is the validator's rule
+    (RV, "vector_type", "SE_REFVEC_FACE_NORMAL", VALIDATOR),  # a DRM type: which one a Lobe_Data holds is a rule
     (RV, "vector_type", "SE_REFVEC_LIGHT_DIRECTIONS", False),
     (RV, "vector_type", "6", False),
     (EC, "colour_model", "SE_COLRMOD_RGBA", False),
