@@ -168,7 +168,8 @@ def write_tree(tree: dict, target: str | os.PathLike) -> None:
     """Write a JSON-form tree as .json or .xml (by suffix), atomically."""
     from .atomic import write_bytes
     from .errors import OutputError
-    suffix = Path(target).suffix.lower()
-    if suffix not in (".json", ".xml"):
-        raise OutputError(f"cannot write {target}: the output must end in .json or .xml", path=str(target))
-    write_bytes(target, formats.by_name(suffix[1:]).write(tree))
+    adapter = formats.by_suffix(target)
+    if adapter is None:
+        raise OutputError(f"cannot write {target}: the output must end in {' or '.join(formats.SUFFIXES)}",
+                          path=str(target))
+    write_bytes(target, adapter.write(tree))

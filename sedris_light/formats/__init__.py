@@ -37,26 +37,55 @@ class ReadFailure(Exception):
         self.issue = issue
 
 
-def adapter_for(path: str | Path, data: bytes):
-    """The adapter module for a file: by suffix, else by its first non-blank character."""
-    from . import json_format, xml_format
-    suffix = Path(path).suffix.lower()
-    if suffix == ".json":
-        return json_format
-    if suffix == ".xml":
-        return xml_format
-    head = data.lstrip(b"\xef\xbb\xbf \t\r\n")[:1]
-    if head in (b"{", b"["):
-        return json_format
-    if head == b"<":
-        return xml_format
-    return None
+@dataclass(frozen=True)
+class Format:
+    """One encoding: its name, the module that reads and writes it, the suffixes its files take, and the first
+    character of a document in it (to tell an unnamed input's encoding)."""
+    name: str
+    module: str
+    suffixes: tuple[str, ...]
+    first_bytes: tuple[bytes, ...]
+
+
+#: The encodings of ``sedris-light/1``: every suffix check and every --format choice reads this table.
+FORMATS: dict[str, Format] = {
+    "json": Format("json", "json_format", (".json",), (b"{", b"[")),
+    "xml": Format("xml", "xml_format", (".xml",), (b"<",)),
+}
+#: Every suffix a transmittal file may have.
+SUFFIXES: tuple[str, ...] = tuple(s for f in FORMATS.values() for s in f.suffixes)
 
 
 def by_name(name: str):
-    """``json`` or ``xml`` to its adapter module."""
-    from . import json_format, xml_format
-    return {"json": json_format, "xml": xml_format}[name]
+    """The adapter module of a format name; :class:`~sedris_light.errors.SedrisLightError` listing the known
+    ones for any other name."""
+    import importlib
+    fmt = FORMATS.get(name)
+    if fmt is None:
+        from ..errors import SedrisLightError
+        raise SedrisLightError(f"unknown format {name!r}: the formats are {', '.join(FORMATS)}")
+    return importlib.import_module(f"{__name__}.{fmt.module}")
+
+
+def by_suffix(path: str | Path):
+    """The adapter module for a file name's suffix, or None when no format has it."""
+    suffix = Path(path).suffix.lower()
+    for fmt in FORMATS.values():
+        if suffix in fmt.suffixes:
+            return by_name(fmt.name)
+    return None
+
+
+def adapter_for(path: str | Path, data: bytes):
+    """The adapter module for a file: by suffix, else by its first non-blank character; None when neither tells."""
+    adapter = by_suffix(path)
+    if adapter is not None:
+        return adapter
+    head = data.lstrip(b"\xef\xbb\xbf \t\r\n")[:1]
+    for fmt in FORMATS.values():
+        if head in fmt.first_bytes:
+            return by_name(fmt.name)
+    return None
 
 
 def line_column(text: str, offset: int) -> Location:
