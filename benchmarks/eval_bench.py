@@ -4,7 +4,7 @@
 
 Prints one ``name: value`` line per figure:
 
-* eval_stream_ratio: the library's rate (sedris_light.numerics.observer_intensity: intensity and colour source, no
+* eval_stream_ratio: the library's rate (sedris_light.pyramid.observer_intensity: intensity and colour source, no
   angles) for N observers in uniformly random directions and distances around one light with a 40 x 20 degree lobe
   that falls off linearly (min > 0), divided by the rate of a memory-streaming baseline over the same three float64
   arrays (``np.add(x, y, out=o); np.add(o, z, out=o)``), both with the same number of threads, best of --repeat
@@ -33,6 +33,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path[:0] = [ROOT, os.path.join(ROOT, "tests")]
 
 from sedris_light import numerics  # noqa: E402
+from sedris_light.behaviours import pyramid  # noqa: E402
 from sedris_light.lights import Light, LightColour, Lobe  # noqa: E402
 
 DIRECTION = (0.6, 0.48, 0.64)
@@ -57,7 +58,7 @@ def observers_all_around(n: int, rng) -> tuple[np.ndarray, np.ndarray, np.ndarra
 
 
 def observers_inside(n: int, rng, light: Light) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    r, u, f = numerics.light_frame(light.lobe.light_direction, light.lobe.vertical_axis)
+    r, u, f = numerics.exact_frame(light.lobe.light_direction, light.lobe.vertical_axis)
     a, b = light.lobe.horizontal_width / 2, light.lobe.vertical_width / 2
     th = np.tan(rng.uniform(-a, a, n) * 0.999)
     tv = np.tan(rng.uniform(-b, b, n) * 0.999)
@@ -104,7 +105,7 @@ def best_alternating(functions, repeat):
 
 def python_loop(light: Light, xs, ys, zs):
     """SPEC 4 per sample with math.atan2: the plain Python loop the product is compared with."""
-    r, u, f = numerics.light_frame(light.lobe.light_direction, light.lobe.vertical_axis)
+    r, u, f = numerics.exact_frame(light.lobe.light_direction, light.lobe.vertical_axis)
     lx, ly, lz = light.position
     a, b = light.lobe.horizontal_width / 2, light.lobe.vertical_width / 2
     full, minimum = light.primary.full_intensity, light.minimum_colour_intensity
@@ -135,7 +136,7 @@ def accuracy_set(rng, count):
     k = max(1, count // 5)
     x, y, z = observers_all_around(k, rng)
     sets.append((light, np.column_stack([x, y, z])))
-    r, u, f = numerics.light_frame(DIRECTION, (0.0, 0.0, 1.0))
+    r, u, f = numerics.exact_frame(DIRECTION, (0.0, 0.0, 1.0))
     offsets = rng.standard_normal((k, 2)) * 10.0 ** rng.uniform(-12, -1, (k, 1))
     sets.append((light, np.array(POSITION) + 50.0 * (f + offsets[:, :1] * r + offsets[:, 1:] * u)))
     a = light.lobe.horizontal_width / 2
@@ -145,7 +146,7 @@ def accuracy_set(rng, count):
     tilt = rng.uniform(-1e-12, -1e-15, (k, 1))
     sets.append((behind, np.array(POSITION) + 3.0 * (tilt * f + rng.uniform(-1, 1, (k, 1)) * r
                                                      + rng.uniform(-1, 1, (k, 1)) * u)))
-    gr, gu, gf = numerics.light_frame(geo.lobe.light_direction, geo.lobe.vertical_axis)
+    gr, gu, gf = numerics.exact_frame(geo.lobe.light_direction, geo.lobe.vertical_axis)
     spread = rng.uniform(-0.3, 0.3, (k, 2))
     sets.append((geo, np.array(geo.position) + rng.uniform(0.5, 1.5, (k, 1))
                  * (gf + spread[:, :1] * gr + spread[:, 1:] * gu)))
@@ -157,7 +158,7 @@ def max_error(sets):
     worst = 0.0
     counted = 0
     for light, observers in sets:
-        intensity, source = numerics.observer_intensity(light, observers)
+        intensity, source = pyramid.observer_intensity(light, observers)
         for k, observer in enumerate(observers):
             exact = mp_reference.exact_observer(light, observer)
             if exact.jump_distance <= 1e-12:
@@ -183,21 +184,21 @@ def main(argv=None) -> int:
     n = args.n
     out_i, out_s = np.zeros(n), np.zeros(n, np.uint8)
 
-    def library(xs, ys, zs, chunk=numerics.DEFAULT_CHUNK):
-        return lambda: numerics.observer_intensity(light, xs, ys, zs, out_intensity=out_i, out_source=out_s,
+    def library(xs, ys, zs, chunk=pyramid.DEFAULT_CHUNK):
+        return lambda: pyramid.observer_intensity(light, xs, ys, zs, out_intensity=out_i, out_source=out_s,
                                                    chunk=chunk, threads=args.threads)
 
     x, y, z = observers_all_around(n, rng)
     stream = Streaming(x, y, z, args.threads)
     t_lib, t_fresh, t_numpy, t_stream = best_alternating([
         library(x, y, z),
-        lambda: numerics.observer_intensity(light, x, y, z, threads=args.threads),
-        lambda: numerics.observer_intensity_numpy(light, x, y, z),
+        lambda: pyramid.observer_intensity(light, x, y, z, threads=args.threads),
+        lambda: pyramid.observer_intensity_numpy(light, x, y, z),
         stream], args.repeat)
     inside_fraction = float(np.mean(out_s == numerics.SOURCE_PRIMARY))
     print(f"eval_samples: {n}")
     print(f"eval_threads: {args.threads}")
-    print(f"eval_chunk: {numerics.DEFAULT_CHUNK}")
+    print(f"eval_chunk: {pyramid.DEFAULT_CHUNK}")
     print(f"eval_inside_fraction: {inside_fraction:.4f}")
     print(f"eval_samples_per_second: {n / t_lib:.4g}")
     print(f"eval_stream_samples_per_second: {n / t_stream:.4g}")

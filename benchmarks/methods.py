@@ -6,10 +6,10 @@ Every method computes SPEC 4's intensity and colour per observer position from t
 benchmark light of eval_bench.py (a 40 x 20 degree lobe falling off linearly from 0.9 to 0.2, a red secondary).
 They differ in how they get the plane angles, and in their arithmetic:
 
-* ``library``: sedris_light.numerics.observer_intensity, the fused kernel (blocks of DEFAULT_CHUNK samples, tangent
+* ``library``: sedris_light.pyramid.observer_intensity, the fused kernel (blocks of DEFAULT_CHUNK samples, tangent
   comparisons, one atan inside the lobe, double-double components near the poles);
 * ``library_unchunked``: the same kernel over the whole array as one block (each pass streams all of it);
-* ``numpy``: numerics.observer_intensity_numpy, SPEC 4 written literally in numpy (atan2 of every sample);
+* ``numpy``: pyramid.observer_intensity_numpy, SPEC 4 written literally in numpy (atan2 of every sample);
 * ``atan2_loop``: a plain compiled loop (numba), atan2 of each component pair, then the rules;
 * ``float32``: the same loop in single precision, from float32 positions (what a float32 pipeline stores);
 * ``acos``: the loop with h = acos(z / |(x, z)|), the angle from a normalised dot product, and v alike;
@@ -58,6 +58,7 @@ sys.path[:0] = [os.path.dirname(HERE), os.path.join(os.path.dirname(HERE), "test
 
 import eval_bench  # noqa: E402  (the light, the observer sets, the timing loop and the Python loop)
 from sedris_light import numerics  # noqa: E402
+from sedris_light.behaviours import pyramid  # noqa: E402
 
 LABELS = {
     "library": "sedris-light (fused kernel, chunked)",
@@ -81,10 +82,10 @@ SHORT = {"library": "sedris-light", "library_unchunked": "unchunked", "numpy": "
 # -------------------------------------------------------------------------------------------------- the kernels
 
 def _parameters(light, dtype=np.float64) -> np.ndarray:
-    """One light as the loops read it: position, frame (correctly rounded, numerics.light_frame), half-widths,
+    """One light as the loops read it: position, frame (correctly rounded, numerics.exact_frame), half-widths,
     the pyramid's values and SPEC 4's outside value and colour."""
-    r, u, f = numerics.light_frame(light.lobe.light_direction, light.lobe.vertical_axis)
-    outside = numerics._outside(light)
+    r, u, f = numerics.exact_frame(light.lobe.light_direction, light.lobe.vertical_axis)
+    outside = pyramid._outside(light)
     rng = light.light_extinguishing_range
     return np.array([*light.position, *r, *u, *f, light.lobe.horizontal_width / 2, light.lobe.vertical_width / 2,
                      float(light.use_full_intensity), light.minimum_colour_intensity, light.primary.full_intensity,
@@ -226,12 +227,12 @@ class Methods:
 
     def evaluate(self, name, light, x, y, z, out_i, out_s):
         if name == "library":
-            numerics.observer_intensity(light, x, y, z, out_intensity=out_i, out_source=out_s, threads=1)
+            pyramid.observer_intensity(light, x, y, z, out_intensity=out_i, out_source=out_s, threads=1)
         elif name == "library_unchunked":
-            numerics.observer_intensity(light, x, y, z, out_intensity=out_i, out_source=out_s, threads=1,
+            pyramid.observer_intensity(light, x, y, z, out_intensity=out_i, out_source=out_s, threads=1,
                                         chunk=max(1, x.shape[0]))
         elif name == "numpy":
-            out_i[:], out_s[:] = numerics.observer_intensity_numpy(light, x, y, z)
+            out_i[:], out_s[:] = pyramid.observer_intensity_numpy(light, x, y, z)
         elif name == "python":
             intensity, source = eval_bench.python_loop(light, x, y, z)
             out_i[:], out_s[:] = intensity, source
@@ -275,7 +276,7 @@ def edge_band(rng, count: int):
     """(light, observers) around the benchmark light's four edges, log-uniformly 1e-12 to 0.1 rad from them (either
     side): how far from an edge a method still misjudges it."""
     light = eval_bench.bench_light()
-    r, u, f = numerics.light_frame(light.lobe.light_direction, light.lobe.vertical_axis)
+    r, u, f = numerics.exact_frame(light.lobe.light_direction, light.lobe.vertical_axis)
     a, b = light.lobe.horizontal_width / 2, light.lobe.vertical_width / 2
     offset = 10.0 ** rng.uniform(-12, -1, count) * rng.choice([-1.0, 1.0], count)
     across = rng.uniform(-0.9, 0.9, count)

@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from . import numerics
+from .behaviours import rule_for
 from .atomic import write_with
 from .errors import SedrisLightError
 from .lights import Light
@@ -53,7 +54,7 @@ def lobe_image(light: Light, grid: int = GRID) -> tuple[np.ndarray, np.ndarray, 
     valid = ((ah < half_pi) & (av < half_pi)) | ((ah > half_pi) & (av > half_pi)) | (ah == half_pi) | (av == half_pi)
     intensity = np.full(h.shape, np.nan)
     source = np.zeros(h.shape, np.uint8)
-    values, codes = numerics.angle_intensity(light, h[valid], v[valid])
+    values, codes, _ = rule_for(light.directional_class).from_angles(light, h[valid], v[valid])
     intensity[valid] = values
     source[valid] = codes
     return angles, intensity, source, valid, extent

@@ -17,6 +17,7 @@ from hypothesis import strategies as st
 
 import mp_reference as mpr
 from sedris_light import numerics as nm
+from sedris_light.behaviours import pyramid
 from sedris_light.errors import EvaluationError, SedrisLightError
 from sedris_light.lights import Light, LightColour, Lobe
 
@@ -58,8 +59,8 @@ def horizontal_observer(h: float, distance: float = 1.0):
 
 def both_paths(light, positions, **kw):
     """Kernel and plain-numpy answers, which must agree."""
-    fast = nm.observer_intensity(light, positions, **kw)
-    slow = nm.observer_intensity_numpy(light, positions)
+    fast = pyramid.observer_intensity(light, positions, **kw)
+    slow = pyramid.observer_intensity_numpy(light, positions)
     np.testing.assert_array_equal(fast[1], slow[1])
     np.testing.assert_allclose(fast[0], slow[0], rtol=0, atol=1e-15)
     return fast
@@ -70,7 +71,7 @@ def both_paths(light, positions, **kw):
 def test_seed_example_1_inside_falls_off_linearly():
     light = seed_example_1()
     expected = 0.9 * (0.52 - 0.177) / 0.52
-    intensity, source = nm.angle_intensity(light, [0.177], [0.0])
+    intensity, source = pyramid.angle_intensity(light, [0.177], [0.0])
     assert intensity[0] == pytest.approx(expected, abs=1e-15) and source[0] == nm.SOURCE_PRIMARY
     assert repr(float(intensity[0])).startswith("0.59365384615384")
     intensity, source = both_paths(light, horizontal_observer(0.177))
@@ -79,14 +80,14 @@ def test_seed_example_1_inside_falls_off_linearly():
 
 def test_seed_example_1_outside_shows_secondary_at_its_full_intensity():
     light = seed_example_1()
-    for intensity, source in (nm.angle_intensity(light, [0.6195], [0.0]),
+    for intensity, source in (pyramid.angle_intensity(light, [0.6195], [0.0]),
                               both_paths(light, horizontal_observer(0.6195))):
         assert intensity[0] == 1.0 and source[0] == nm.SOURCE_SECONDARY
 
 
 def test_seed_example_2_full_on_axis_minimum_on_the_edge():
     light = seed_example_2()
-    intensity, source = nm.angle_intensity(light, [0.0, 0.177, -0.177, 0.0], [0.0, 0.0, 0.0, 0.177])
+    intensity, source = pyramid.angle_intensity(light, [0.0, 0.177, -0.177, 0.0], [0.0, 0.0, 0.0, 0.177])
     assert list(intensity) == [1.0, 0.2, 0.2, 0.2]
     assert list(source) == [nm.SOURCE_PRIMARY] * 4       # no secondary: the primary at min outside
     intensity, source = both_paths(light, np.array([[1.0, 0.0, 0.0], [5.0, 0.0, 0.0]]))
@@ -96,7 +97,7 @@ def test_seed_example_2_full_on_axis_minimum_on_the_edge():
 # ---------------------------------------------------------------------------------------------------- frame
 
 def test_frame_of_the_seed():
-    r, u, f = nm.light_frame((1.0, 0.0, 0.0), (0.0, 0.0, 1.0))
+    r, u, f = nm.exact_frame((1.0, 0.0, 0.0), (0.0, 0.0, 1.0))
     assert list(r) == [0.0, -1.0, 0.0] and list(u) == [0.0, 0.0, 1.0] and list(f) == [1.0, 0.0, 0.0]
 
 
@@ -106,7 +107,7 @@ def test_frame_is_the_exact_frame_correctly_rounded(direction, vertical):
     assume(np.linalg.norm(direction) > 1e-3 and np.linalg.norm(vertical) > 1e-3)
     d, vv = np.array(direction), np.array(vertical)
     assume(np.linalg.norm(np.cross(d, vv)) > 1e-6 * np.linalg.norm(d) * np.linalg.norm(vv))
-    ours = nm.light_frame(direction, vertical)
+    ours = nm.exact_frame(direction, vertical)
     exact = mpr.exact_frame(direction, vertical)
     for got, want in zip(ours, exact):
         for g, w in zip(got, want):
@@ -117,7 +118,7 @@ def test_frame_is_the_exact_frame_correctly_rounded(direction, vertical):
 def test_frame_nearly_parallel_vertical_axis_is_still_accurate():
     eps = 1e-6
     vertical = (math.cos(eps), math.sin(eps), 0.0)
-    r, u, f = nm.light_frame((1.0, 0.0, 0.0), vertical)
+    r, u, f = nm.exact_frame((1.0, 0.0, 0.0), vertical)
     er, eu, ef = mpr.exact_frame((1.0, 0.0, 0.0), vertical)
     assert np.allclose(r, [float(c) for c in er], rtol=0, atol=1e-16)
     assert np.allclose(u, [float(c) for c in eu], rtol=0, atol=1e-16)
@@ -129,7 +130,7 @@ def test_frame_nearly_parallel_vertical_axis_is_still_accurate():
                                                  ((1.0, 0.0, math.nan), (0.0, 0.0, 1.0))])
 def test_no_frame_is_an_evaluation_error(direction, vertical):
     with pytest.raises(EvaluationError):
-        nm.light_frame(direction, vertical)
+        nm.exact_frame(direction, vertical)
 
 
 # ----------------------------------------------------------------------------------------------- plane angles
@@ -155,7 +156,7 @@ def test_minus_zero_counts_as_zero():
 
 def test_plane_angles_near_the_axis_keep_their_digits():
     light = make_light(direction=(1.0, 2.0, 3.0), vertical=(0.0, 0.0, 1.0))
-    r, u, f = nm.light_frame((1.0, 2.0, 3.0), (0.0, 0.0, 1.0))
+    r, u, f = nm.exact_frame((1.0, 2.0, 3.0), (0.0, 0.0, 1.0))
     for off in (1e-10, 1e-13, 1e-16):
         observer = 100.0 * (f + off * r + off * u)
         h, v = nm.plane_angles(light, observer[None, :])
@@ -169,7 +170,7 @@ def test_plane_angles_near_the_poles_keep_their_digits(distance):
     # off, which is eps/distance rad of h.
     light = make_light(direction=(0.6, -0.48, 0.64), vertical=(0.0, 0.28, 0.96), widths=(1.0, 4.0), minimum=0.1,
                        secondary=None, position=(3.0, -7.0, 11.0))
-    r, u, f = nm.light_frame(light.lobe.light_direction, light.lobe.vertical_axis)
+    r, u, f = nm.exact_frame(light.lobe.light_direction, light.lobe.vertical_axis)
     for t in (0.3, 1.9, 4.0):
         offset = distance * (math.cos(t) * r + math.sin(t) * f)
         for pole in (u, -u, r):
@@ -200,7 +201,7 @@ def test_inside_is_strict_exactly_on_and_one_ulp_either_side_of_an_edge():
         angles = [below, half, above, -below, -half, -above]
         zeros = [0.0] * len(angles)
         h, v = (angles, zeros) if other == "h" else (zeros, angles)
-        intensity, source = nm.angle_intensity(light, h, v)
+        intensity, source = pyramid.angle_intensity(light, h, v)
         assert list(source) == [1, 2, 2, 1, 2, 2]
         assert list(intensity) == [0.9, 0.7, 0.7, 0.9, 0.7, 0.7]
 
@@ -217,17 +218,17 @@ def test_observers_one_ulp_of_angle_either_side_of_an_edge_stay_close_to_exact()
 
 def test_inside_formula_and_use_full_intensity():
     light = make_light(widths=(1.0, 0.5), full=0.8, minimum=0.2, secondary=None)
-    intensity, _ = nm.angle_intensity(light, [0.1, 0.0, 0.3], [0.0, 0.2, 0.1])
+    intensity, _ = pyramid.angle_intensity(light, [0.1, 0.0, 0.3], [0.0, 0.2, 0.1])
     expected = [0.2 + (1 - max(0.1 / 0.5, 0 / 0.25)) * 0.6, 0.2 + (1 - 0.2 / 0.25) * 0.6,
                 0.2 + (1 - max(0.3 / 0.5, 0.1 / 0.25)) * 0.6]
     assert intensity == pytest.approx(expected, abs=1e-15)
     full_light = make_light(widths=(1.0, 0.5), full=0.8, minimum=0.2, use_full=True, secondary=None)
-    assert list(nm.angle_intensity(full_light, [0.1, 0.0, 0.3], [0.0, 0.2, 0.1])[0]) == [0.8] * 3
+    assert list(pyramid.angle_intensity(full_light, [0.1, 0.0, 0.3], [0.0, 0.2, 0.1])[0]) == [0.8] * 3
 
 
 def test_minimum_above_full_rises_away_from_the_axis():
     light = make_light(widths=(1.0, 1.0), full=0.3, minimum=0.8, secondary=None)
-    intensity, _ = nm.angle_intensity(light, [0.0, 0.25, 0.49, 0.6], [0.0, 0.0, 0.0, 0.0])
+    intensity, _ = pyramid.angle_intensity(light, [0.0, 0.25, 0.49, 0.6], [0.0, 0.0, 0.0, 0.0])
     assert intensity == pytest.approx([0.3, 0.8 + 0.5 * (0.3 - 0.8), 0.8 + 0.02 * (0.3 - 0.8), 0.8], abs=1e-15)
 
 
@@ -237,14 +238,14 @@ def test_active_light_value_does_not_gate_evaluation():
     for active in (False, True):
         switched = dataclasses.replace(light, active_light_value=active)
         assert both_paths(switched, horizontal_observer(0.1))[1][0] == nm.SOURCE_PRIMARY
-        assert nm.angle_intensity(switched, [0.1], [0.0])[1][0] == nm.SOURCE_PRIMARY
+        assert pyramid.angle_intensity(switched, [0.1], [0.0])[1][0] == nm.SOURCE_PRIMARY
 
 
 @pytest.mark.parametrize("minimum, secondary, want", [(0.3, 0.6, (0.3, 2)), (0.0, 0.6, (0.6, 2)),
                                                       (0.3, None, (0.3, 1)), (0.0, None, (0.0, 0))])
 def test_outside_rules(minimum, secondary, want):
     light = make_light(minimum=minimum, secondary=secondary)
-    for intensity, source in (nm.angle_intensity(light, [0.9, 2.5], [0.0, 2.5]),
+    for intensity, source in (pyramid.angle_intensity(light, [0.9, 2.5], [0.0, 2.5]),
                               both_paths(light, np.array([[0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]]))):
         assert list(intensity) == [want[0]] * 2 and list(source) == [want[1]] * 2
 
@@ -282,7 +283,7 @@ def test_extinguishing_range():
     intensity, source = both_paths(light, observers)
     assert list(source) == [1, 0, 1, 0, 0] and intensity[1] == intensity[3] == intensity[4] == 0.0
     # No distance for angle samples: the range does not apply.
-    assert nm.angle_intensity(light, [0.0], [0.0])[1][0] == nm.SOURCE_PRIMARY
+    assert pyramid.angle_intensity(light, [0.0], [0.0])[1][0] == nm.SOURCE_PRIMARY
     # A range of 0 means no limit.
     assert both_paths(make_light(minimum=0.2, secondary=None), np.array([[1e300, 0.0, 0.0]]))[1][0] == 1
 
@@ -292,7 +293,7 @@ def test_omnidirectional_light_is_primary_at_full_everywhere():
     observers = np.array([[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, -3.0, 1.0], [0.0, 0.0, 6.0]])
     intensity, source = both_paths(light, observers)
     assert list(intensity) == [0.7, 0.7, 0.7, 0.0] and list(source) == [1, 1, 1, 0]
-    intensity, source = nm.angle_intensity(light, [0.0, 3.0], [0.0, 3.0])
+    intensity, source = pyramid.angle_intensity(light, [0.0, 3.0], [0.0, 3.0])
     assert list(intensity) == [0.7, 0.7] and list(source) == [1, 1]
 
 
@@ -300,28 +301,28 @@ def test_omnidirectional_light_is_primary_at_full_everywhere():
 def test_observer_at_the_light_is_an_error_naming_the_sample(omni):
     light = make_light(position=(1.0, 2.0, 3.0), omni=omni)
     observers = np.array([[0.0, 0.0, 0.0], [1.0, 2.0, 3.0], [1.0, 2.0, 3.0]])
-    for evaluate in (nm.observer_intensity, nm.observer_intensity_numpy, nm.plane_angles):
+    for evaluate in (pyramid.observer_intensity, pyramid.observer_intensity_numpy, nm.plane_angles):
         with pytest.raises(EvaluationError, match="sample 1 ") as info:
             evaluate(light, observers)
         assert info.value.sample_index == 1 and isinstance(info.value, SedrisLightError)
     # Far into a large array, on a chunk boundary, and on the parallel path.
-    many = np.tile([[5.0, 5.0, 5.0]], (nm.PARALLEL_MIN_SAMPLES + 10, 1))
-    many[nm.PARALLEL_MIN_SAMPLES - 1] = (1.0, 2.0, 3.0)
+    many = np.tile([[5.0, 5.0, 5.0]], (pyramid.PARALLEL_MIN_SAMPLES + 10, 1))
+    many[pyramid.PARALLEL_MIN_SAMPLES - 1] = (1.0, 2.0, 3.0)
     many[-1] = (1.0, 2.0, 3.0)
     for threads in (1, 2):
         with pytest.raises(EvaluationError) as info:
-            nm.observer_intensity(light, many, threads=threads)
-        assert info.value.sample_index == nm.PARALLEL_MIN_SAMPLES - 1
+            pyramid.observer_intensity(light, many, threads=threads)
+        assert info.value.sample_index == pyramid.PARALLEL_MIN_SAMPLES - 1
 
 
 def test_angle_pairs_in_the_plane_are_not_behind():
     light = make_light(widths=(6.2, 6.2), minimum=0.1, secondary=None, invisible_behind=True)
     h = [HALF_PI, -HALF_PI, 0.0, HALF_PI, 2.0, HALF_PI]
     v = [0.0, HALF_PI, -HALF_PI, 2.5, HALF_PI, -3.0]
-    intensity, source = nm.angle_intensity(light, h, v)
+    intensity, source = pyramid.angle_intensity(light, h, v)
     assert list(source) == [1] * 6
     assert not nm.check_angle_pairs(h, v).any()
-    assert list(nm.angle_intensity(light, [2.0, math.pi], [3.0, -math.pi])[1]) == [0, 0]    # behind: hidden
+    assert list(pyramid.angle_intensity(light, [2.0, math.pi], [3.0, -math.pi])[1]) == [0, 0]    # behind: hidden
     assert list(nm.check_angle_pairs([2.0, math.pi], [3.0, -math.pi])) == [True, True]
 
 
@@ -330,14 +331,14 @@ def test_angle_pairs_in_the_plane_are_not_behind():
                                   (0.0, math.inf), (7.0, 7.0)])
 def test_angle_pairs_that_are_no_direction_are_rejected(h, v):
     with pytest.raises(EvaluationError, match="sample 2 ") as info:
-        nm.angle_intensity(seed_example_1(), [0.0, 0.1, h], [0.0, 0.1, v])
+        pyramid.angle_intensity(seed_example_1(), [0.0, 0.1, h], [0.0, 0.1, v])
     assert info.value.sample_index == 2 and "np.float64" not in str(info.value)
     with pytest.raises(mpr.NoDirection):
         mpr.exact_angles(seed_example_1(), h, v)
 
 
 def test_angle_pairs_at_plus_minus_pi_are_accepted():
-    intensity, source = nm.angle_intensity(make_light(widths=(2 * math.pi, 2 * math.pi)), [math.pi, -math.pi],
+    intensity, source = pyramid.angle_intensity(make_light(widths=(2 * math.pi, 2 * math.pi)), [math.pi, -math.pi],
                                            [math.pi, 3.0])
     assert list(source) == [2, 2]         # |h| = fl(pi) is not below a = fl(pi): outside, the secondary
 
@@ -355,7 +356,7 @@ def test_width_zero_is_an_empty_lobe():
     light = make_light(widths=(0.0, 1.0), minimum=0.0, secondary=0.5)
     intensity, source = both_paths(light, _all_directions())
     assert (source == nm.SOURCE_SECONDARY).all() and (intensity == 0.5).all()
-    assert nm.angle_intensity(light, [0.0], [0.0])[1][0] == nm.SOURCE_SECONDARY
+    assert pyramid.angle_intensity(light, [0.0], [0.0])[1][0] == nm.SOURCE_SECONDARY
 
 
 def test_width_pi_is_the_front_half_space():
@@ -367,7 +368,7 @@ def test_width_pi_is_the_front_half_space():
     for k, observer in enumerate(observers):
         assert abs(intensity[k] - mpr.exact_observer(light, observer).intensity) <= TOL
     # The double a = fl(pi)/2 = fl(pi/2): an angle pair at exactly pi/2 lies on the edge.
-    assert list(nm.angle_intensity(light, [HALF_PI, 1.5], [0.0, 1.5])[1]) == [0, 1]
+    assert list(pyramid.angle_intensity(light, [HALF_PI, 1.5], [0.0, 1.5])[1]) == [0, 1]
 
 
 def test_width_two_pi_is_everything_but_straight_behind():
@@ -399,7 +400,7 @@ def test_wide_horizontal_narrow_vertical_and_the_poles():
 
 def test_observers_1e_10_rad_off_the_axis():
     light = make_light(direction=(0.6, -0.48, 0.64), vertical=(0.0, 0.0, 1.0), widths=(0.3, 0.2), minimum=0.1)
-    r, u, f = nm.light_frame(light.lobe.light_direction, light.lobe.vertical_axis)
+    r, u, f = nm.exact_frame(light.lobe.light_direction, light.lobe.vertical_axis)
     observers = np.array([7.0 * (f + 1e-10 * (math.cos(t) * r + math.sin(t) * u)) for t in np.linspace(0, 6, 13)])
     intensity, _ = both_paths(light, observers)
     for k, observer in enumerate(observers):
@@ -410,7 +411,7 @@ def test_geocentric_observers_with_one_metre_offsets():
     light = make_light(position=(4.2e6, 1.1e6, 4.7e6), direction=(0.3, 0.5, -0.812403840463596), widths=(0.2, 0.1),
                        vertical=(0.0, 0.0, 1.0), minimum=0.05, secondary=None)
     rng = np.random.default_rng(7)
-    r, u, f = nm.light_frame(light.lobe.light_direction, light.lobe.vertical_axis)
+    r, u, f = nm.exact_frame(light.lobe.light_direction, light.lobe.vertical_axis)
     around = rng.uniform(-1.0, 1.0, (200, 3))
     in_lobe = f + rng.uniform(-0.1, 0.1, (200, 1)) * r + rng.uniform(-0.05, 0.05, (200, 1)) * u
     observers = np.array(light.position) + np.concatenate([around, in_lobe])
@@ -457,8 +458,8 @@ def _random_observers(n, seed=3, scale=10.0):
 ], ids=["pyramid", "square", "wide", "use-full", "range", "omni"])
 def test_kernel_matches_numpy_reference_on_random_data(light):
     observers = _random_observers(20_003)
-    fast_i, fast_s = nm.observer_intensity(light, observers)
-    slow_i, slow_s = nm.observer_intensity_numpy(light, observers)
+    fast_i, fast_s = pyramid.observer_intensity(light, observers)
+    slow_i, slow_s = pyramid.observer_intensity_numpy(light, observers)
     np.testing.assert_array_equal(fast_s, slow_s)
     np.testing.assert_allclose(fast_i, slow_i, rtol=0, atol=1e-15)
 
@@ -467,18 +468,18 @@ def test_kernel_matches_numpy_reference_on_random_data(light):
 def test_chunk_boundaries(chunk):
     light = make_light(widths=(1.4, 0.9), minimum=0.2, secondary=0.6)
     observers = _random_observers(3 * 64 + 5, seed=11, scale=2.0)
-    want = nm.observer_intensity_numpy(light, observers, chunk=5)
-    got = nm.observer_intensity(light, observers, chunk=chunk)
+    want = pyramid.observer_intensity_numpy(light, observers, chunk=5)
+    got = pyramid.observer_intensity(light, observers, chunk=chunk)
     np.testing.assert_array_equal(got[1], want[1])
     np.testing.assert_allclose(got[0], want[0], rtol=0, atol=1e-15)
 
 
 def test_parallel_path_is_the_serial_path():
     light = make_light(widths=(0.7, 0.35), minimum=0.2, secondary=0.6)
-    observers = _random_observers(nm.PARALLEL_MIN_SAMPLES + 4099, seed=5)
+    observers = _random_observers(pyramid.PARALLEL_MIN_SAMPLES + 4099, seed=5)
     x, y, z = (np.ascontiguousarray(observers[:, k]) for k in range(3))
-    serial = nm.observer_intensity(light, x, y, z, threads=1)
-    parallel = nm.observer_intensity(light, x, y, z, threads=2)
+    serial = pyramid.observer_intensity(light, x, y, z, threads=1)
+    parallel = pyramid.observer_intensity(light, x, y, z, threads=2)
     np.testing.assert_array_equal(serial[0], parallel[0])
     np.testing.assert_array_equal(serial[1], parallel[1])
 
@@ -486,30 +487,30 @@ def test_parallel_path_is_the_serial_path():
 def test_input_forms_and_output_buffers():
     light = make_light(widths=(0.7, 0.35), minimum=0.2, secondary=0.6)
     observers = _random_observers(1000)
-    from_matrix = nm.observer_intensity(light, observers)                      # strided columns
+    from_matrix = pyramid.observer_intensity(light, observers)                      # strided columns
     columns = [np.ascontiguousarray(observers[:, k]) for k in range(3)]
     out_i, out_s = np.empty(1000), np.empty(1000, np.uint8)
-    got = nm.observer_intensity(light, *columns, out_intensity=out_i, out_source=out_s)
+    got = pyramid.observer_intensity(light, *columns, out_intensity=out_i, out_source=out_s)
     assert got[0] is out_i and got[1] is out_s
     np.testing.assert_array_equal(from_matrix[0], out_i)
     np.testing.assert_array_equal(from_matrix[1], out_s)
     with pytest.raises(EvaluationError):
-        nm.observer_intensity(light, observers[:, :2])
+        pyramid.observer_intensity(light, observers[:, :2])
     with pytest.raises(EvaluationError):
-        nm.observer_intensity(light, columns[0], columns[1])
+        pyramid.observer_intensity(light, columns[0], columns[1])
     with pytest.raises(EvaluationError):
-        nm.observer_intensity(light, observers, out_intensity=np.empty(3))
+        pyramid.observer_intensity(light, observers, out_intensity=np.empty(3))
     with pytest.raises(EvaluationError):
-        nm.observer_intensity(light, observers, out_source=np.empty(2000, np.uint8)[::2])
-    assert nm.observer_intensity(light, np.empty((0, 3)))[0].shape == (0,)
+        pyramid.observer_intensity(light, observers, out_source=np.empty(2000, np.uint8)[::2])
+    assert pyramid.observer_intensity(light, np.empty((0, 3)))[0].shape == (0,)
 
 
 def test_atan_estimate_is_within_its_bound():
-    nm._compiled()
+    pyramid._compiled()
     t = np.concatenate([np.linspace(0, 1, 200_001), 1 / np.linspace(1e-6, 1, 200_001), [1e300]])
-    estimate = np.array([nm._atan_estimate(float(v)) for v in t[::50]])
-    assert np.max(np.abs(estimate - np.arctan(t[::50]))) <= nm.ATAN_ESTIMATE_BOUND
-    assert nm.ATAN_ESTIMATE_BOUND < nm._ATAN_ESTIMATE_MARGIN
+    estimate = np.array([pyramid._atan_estimate(float(v)) for v in t[::50]])
+    assert np.max(np.abs(estimate - np.arctan(t[::50]))) <= pyramid.ATAN_ESTIMATE_BOUND
+    assert pyramid.ATAN_ESTIMATE_BOUND < pyramid._ATAN_ESTIMATE_MARGIN
 
 
 def test_importing_does_not_import_numba():
@@ -556,7 +557,7 @@ def observers_of(draw, light, count=16):
     rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
     directions = rng.standard_normal((count, 3))
     if light.lobe is not None:
-        r, u, f = nm.light_frame(light.lobe.light_direction, light.lobe.vertical_axis)
+        r, u, f = nm.exact_frame(light.lobe.light_direction, light.lobe.vertical_axis)
         near = count // 4
         offsets = rng.standard_normal((near, 2)) * 10.0 ** rng.uniform(-12, 0, (near, 1))
         directions[:near] = f + offsets[:, :1] * r + offsets[:, 1:] * u
@@ -581,7 +582,7 @@ def _check_against_exact(light, observers, intensity, source):
 def test_kernel_against_multi_precision(data):
     light = data.draw(lights())
     observers = data.draw(observers_of(light))
-    intensity, source = nm.observer_intensity(light, observers)
+    intensity, source = pyramid.observer_intensity(light, observers)
     _check_against_exact(light, observers, intensity, source)
 
 
@@ -590,7 +591,7 @@ def test_kernel_against_multi_precision(data):
 def test_numpy_reference_against_multi_precision(data):
     light = data.draw(lights())
     observers = data.draw(observers_of(light))
-    intensity, source = nm.observer_intensity_numpy(light, observers)
+    intensity, source = pyramid.observer_intensity_numpy(light, observers)
     _check_against_exact(light, observers, intensity, source)
 
 
@@ -623,10 +624,10 @@ def test_angle_pairs_against_multi_precision(light, pairs):
             valid.append((h, v, mpr.exact_angles(light, h, v)))
         except mpr.NoDirection:
             with pytest.raises(EvaluationError):
-                nm.angle_intensity(light, [h], [v])
+                pyramid.angle_intensity(light, [h], [v])
     if not valid:
         return
-    intensity, source = nm.angle_intensity(light, [p[0] for p in valid], [p[1] for p in valid])
+    intensity, source = pyramid.angle_intensity(light, [p[0] for p in valid], [p[1] for p in valid])
     for k, (_, _, exact) in enumerate(valid):
         if exact.jump_distance <= 1e-12:
             continue

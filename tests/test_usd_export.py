@@ -13,6 +13,7 @@ from hypothesis import strategies as st
 from pxr import Gf, Sdf, Usd, UsdGeom, UsdLux
 
 from sedris_light.errors import OutputError, SedrisLightError
+from sedris_light.numerics import fast_frame
 from sedris_light.lights import Lobe
 from sedris_light.usd import LightGroup, LightSamples, UsdExportError, placement, write_stage, writer
 from test_usd_helpers import (GEOCENTRIC, LSR, assert_valid, omni_light, seed_example_1, seed_example_2,
@@ -245,7 +246,7 @@ def _angle(a, b) -> float:
 
 
 def _assert_maps_axes(quat: Gf.Quatd, direction, vertical_axis):
-    f, r, u = placement.light_frame(direction, vertical_axis)
+    r, u, f = fast_frame(direction, vertical_axis)
     rotation = Gf.Matrix4d().SetRotate(quat)
     minus_z = rotation.TransformDir(Gf.Vec3d(0, 0, -1))
     plus_y = rotation.TransformDir(Gf.Vec3d(0, 1, 0))
@@ -270,7 +271,7 @@ def test_orientation_maps_minus_z_to_f_and_plus_y_to_u(direction, vertical_axis)
     ((0, 0, -1), (0, -1, 0)),  # a half turn about X: the trace is -1
 ])
 def test_authored_orientation_of_a_stage(tmp_path, direction, vertical_axis):
-    f = placement.light_frame(direction, vertical_axis)[0]
+    f = fast_frame(direction, vertical_axis)[2]
     light = seed_example_1(position=(10.0, -5.0, 2.0))
     light = dataclasses.replace(light, lobe=Lobe(1.04, 0.5, f, vertical_axis))
     (prim,) = _lights(_write(tmp_path, [light]))

@@ -244,7 +244,7 @@ def test_placement_frame_agrees_with_the_evaluation_frame():
         vertical /= np.linalg.norm(vertical)
         if np.linalg.norm(np.cross(direction, vertical)) < 1e-3:
             continue
-        f, r, u = placement.light_frame(tuple(direction), tuple(vertical))
-        r2, u2, f2 = numerics.light_frame(tuple(direction), tuple(vertical))
+        r, u, f = numerics.fast_frame(tuple(direction), tuple(vertical))
+        r2, u2, f2 = numerics.exact_frame(tuple(direction), tuple(vertical))
         for ours, exact in ((f, f2), (r, r2), (u, u2)):
             np.testing.assert_allclose(ours, exact, rtol=0, atol=1e-12)

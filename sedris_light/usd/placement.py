@@ -14,27 +14,12 @@ from __future__ import annotations
 import math
 from typing import Iterable, Sequence
 
+from ..numerics import fast_frame
+
 Vec3 = tuple[float, float, float]
 Quat = tuple[float, float, float, float]   # (w, x, y, z), real part first, as Gf.Quatd takes it
 
 _HALF_PI = math.pi / 2
-
-
-def _normalise(v: Sequence[float]) -> Vec3:
-    length = math.hypot(v[0], v[1], v[2])
-    return (v[0] / length, v[1] / length, v[2] / length)
-
-
-def _cross(a: Sequence[float], b: Sequence[float]) -> Vec3:
-    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
-
-
-def light_frame(light_direction: Sequence[float], vertical_axis: Sequence[float]) -> tuple[Vec3, Vec3, Vec3]:
-    """(f, r, u) of SPEC 4. The vectors must not be parallel (validation refuses such lobes)."""
-    f = _normalise(light_direction)
-    r = _normalise(_cross(f, vertical_axis))
-    u = _cross(r, f)
-    return f, r, u
 
 
 def orientation_quaternion(light_direction: Sequence[float], vertical_axis: Sequence[float]) -> Quat:
@@ -43,7 +28,7 @@ def orientation_quaternion(light_direction: Sequence[float], vertical_axis: Sequ
     Shepperd's method (the largest of the four candidate divisors) keeps full precision for every rotation, including
     those of half a turn; the sign is fixed to w >= 0 so equal frames always give identical quaternions.
     """
-    f, r, u = light_frame(light_direction, vertical_axis)
+    r, u, f = fast_frame(light_direction, vertical_axis)
     # m[i][j]: row i, column j of the rotation whose columns are the images of local X, Y, Z.
     m00, m01, m02 = r[0], u[0], -f[0]
     m10, m11, m12 = r[1], u[1], -f[1]
