@@ -35,7 +35,7 @@ def _angles_to_plane_angles(c_degrees, gamma_degrees):
 
 @pytest.mark.parametrize("name", sorted(LIGHTS))
 def test_profile_values_are_the_numerical_core_over_the_full_intensity(name):
-    numerics = pytest.importorskip("sedris_light.numerics")
+    numerics = pytest.importorskip("sedris_light.behaviours.pyramid")
     light = LIGHTS[name]
     parameters = ies.ProfileParameters.of(light)
     profile = ies.ies_profile(parameters, 0.05)
@@ -63,7 +63,7 @@ def _bilinear(profile, c, g):
 def test_interpolation_error_is_within_tolerance_away_from_jumps(name, tolerance):
     # Independent of the module's own check: random points (not the module's five per cell), exact values and the
     # side of each jump from the numerical core (its colour source), the interpolation done here.
-    numerics = pytest.importorskip("sedris_light.numerics")
+    numerics = pytest.importorskip("sedris_light.behaviours.pyramid")
     light = LIGHTS[name]
     profile = ies.ies_profile(ies.ProfileParameters.of(light), tolerance)
     rng = np.random.default_rng(11)

@@ -201,7 +201,7 @@ def _close_vectors(a, b) -> bool:
 
 @pytest.mark.parametrize("srf", [LSR, GEOCENTRIC])
 def test_imported_lights_validate_and_evaluate_the_same(tmp_path, srf):
-    numerics = pytest.importorskip("sedris_light.numerics")
+    numerics = pytest.importorskip("sedris_light.behaviours.pyramid")
     lights = [seed_example_1(id="a"), seed_example_2(id="b"), omni_light()] + varied_lights(120, srf=srf)
     back = _check_tree(_round_trip(tmp_path, [LightGroup("t", srf, lights)]))
     assert len(back) == len(lights)

@@ -51,7 +51,7 @@ def test_bundled_sample_converts_to_a_valid_stage_and_back(tmp_path, name, suffi
 
 
 def test_runway_with_samples_and_ies(tmp_path):
-    numerics = pytest.importorskip("sedris_light.numerics")
+    numerics = pytest.importorskip("sedris_light.behaviours.pyramid")
     from sedris_light.usd import LightSamples
     group = _group(SAMPLES / "runway.json")
     h = np.linspace(-0.6, 0.6, 9)

@@ -1,4 +1,4 @@
-"""IES (LM-63-2002) profiles of pyramid lobes, for renderers that read ``inputs:shaping:ies:file``.
+"""IES (LM-63-2002) profiles of light-point lobes (pyramid, cone, blend), for renderers that read ``inputs:shaping:ies:file``.
 
 One file per distinct lobe: lights whose profile parameters are equal share one file, named by a hash of those
 parameters (``lobe_<12 hex>.ies``), so names are stable between runs.
@@ -31,6 +31,7 @@ Conventions
 """
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import math
 import os
@@ -42,7 +43,9 @@ import numpy as np
 
 from .. import atomic
 from ..errors import OutputError
-from ..lights import Light
+from ..behaviours import rule_for
+from ..lights import Light, LightColour, Lobe
+from ..numerics import SOURCE_NONE
 from .errors import UsdExportError
 
 #: Grid steps tried, coarse to fine, in degrees (each divides 180 and 360).
@@ -73,34 +76,73 @@ class ProfileParameters:
     invisible_behind: bool
     full_intensity: float
     secondary_full_intensity: float | None
+    directional_class: str = "Pyramid_Directional_Light"
+    has_plane: bool = False
+    plane_angular_offset: float = 0.0
+    upper_plane_angular_offset: float = 0.0
+    lower_plane_angular_offset: float = 0.0
 
     @classmethod
     def of(cls, light: Light) -> "ProfileParameters":
-        if light.lobe is None:
-            raise ValueError("an omnidirectional light has no lobe to profile")
+        if light.lobe is None or light.is_source:
+            raise ValueError("only a light point's lobe has a profile")
         return cls(light.lobe.horizontal_width, light.lobe.vertical_width, light.use_full_intensity,
                    light.minimum_colour_intensity, light.invisible_behind, light.primary.full_intensity,
-                   light.secondary.full_intensity if light.secondary is not None else None)
+                   light.secondary.full_intensity if light.secondary is not None else None,
+                   light.directional_class, light.has_plane and light.directional_class == "Cone_Directional_Light",
+                   light.plane_angular_offset if light.has_plane else 0.0,
+                   light.upper_plane_angular_offset, light.lower_plane_angular_offset)
+
+    def light(self) -> Light:
+        """The lobe as a light at the origin pointing along +Z with its vertical axis +Y: its frame is
+        r = -X, u = +Y, f = +Z, so the direction with frame components (x, y, z) is the position (-x, y, z)."""
+        secondary = (LightColour((1.0, 1.0, 1.0), self.secondary_full_intensity)
+                     if self.secondary_full_intensity is not None else None)
+        return Light(id=None, pointer="", position=(0.0, 0.0, 0.0), directional_class=self.directional_class,
+                     lobe=Lobe(self.horizontal_width, self.vertical_width, (0.0, 0.0, 1.0), (0.0, 1.0, 0.0)),
+                     use_full_intensity=self.use_full_intensity,
+                     minimum_colour_intensity=self.minimum_colour_intensity,
+                     invisible_behind=self.invisible_behind, primary=LightColour((1.0, 1.0, 1.0), self.full_intensity),
+                     secondary=secondary, has_plane=self.has_plane, plane_angular_offset=self.plane_angular_offset,
+                     upper_plane_angular_offset=self.upper_plane_angular_offset,
+                     lower_plane_angular_offset=self.lower_plane_angular_offset)
+
+    @property
+    def symmetric(self) -> bool:
+        """Whether the profile depends on |x| and |y| only (the same in the four quadrants of C)."""
+        return self.directional_class == "Pyramid_Directional_Light" or (
+            self.directional_class == "Cone_Directional_Light" and not self.has_plane)
 
     @property
     def outside_intensity(self) -> float:
-        """SPEC 4 outside the lobe (not hidden): the secondary at min, or at its own full intensity when min = 0;
-        without one, the primary at min (0 when min = 0)."""
+        """Outside the lobe (not hidden): the secondary at min, or at its own full intensity when min = 0; without
+        one, the primary at min (0 when min = 0). A Blend shows nothing outside its lobe."""
+        if self.directional_class == "Blend_Directional_Light":
+            return 0.0
         if self.secondary_full_intensity is not None and self.minimum_colour_intensity == 0.0:
             return self.secondary_full_intensity
         return self.minimum_colour_intensity
 
     @property
-    def edge_intensity(self) -> float:
-        """The intensity just inside the lobe's edge."""
-        return self.full_intensity if self.use_full_intensity else self.minimum_colour_intensity
+    def edge_intensities(self) -> tuple[float, ...]:
+        """The intensities just inside the lobe's edge (one per section of the lobe)."""
+        fulls = (self.full_intensity,) + ((self.secondary_full_intensity,) if self.secondary_full_intensity
+                                          is not None else ())
+        if self.directional_class == "Blend_Directional_Light":
+            return fulls
+        if self.use_full_intensity:
+            return fulls if self.has_plane else (self.full_intensity,)
+        return (self.minimum_colour_intensity,)
 
     @property
     def scale(self) -> float:
         return self.full_intensity if self.full_intensity > 0.0 else 1.0
 
     def file_name(self) -> str:
-        digest = hashlib.sha1(repr(tuple(getattr(self, f) for f in self.__slots__)).encode()).hexdigest()
+        key = tuple(getattr(self, f) for f in self.__slots__[:7])
+        if self.directional_class != "Pyramid_Directional_Light":   # the pyramid's names predate the other lobes
+            key += tuple(getattr(self, f) for f in self.__slots__[7:])
+        digest = hashlib.sha1(repr(key).encode()).hexdigest()
         return f"lobe_{digest[:12]}.ies"
 
 
@@ -133,35 +175,36 @@ def _directions(c_degrees: np.ndarray, gamma_degrees: np.ndarray):
 
 def profile_values(parameters: ProfileParameters, c_degrees, gamma_degrees) -> tuple[np.ndarray, np.ndarray]:
     """(values, region) at the given angles: the profile (intensity / scale) and a label of the side of every jump
-    the direction is on (directions with equal labels have no jump between them; -1 near a point discontinuity)."""
+    the direction is on (directions with equal labels have no jump between them; -1 near a point discontinuity).
+
+    The values are the light class's own rule (:mod:`sedris_light.behaviours`), the one evaluation uses."""
     c_degrees = np.asarray(c_degrees, dtype=np.float64)
     gamma_degrees = np.asarray(gamma_degrees, dtype=np.float64)
     x, y, z = _directions(c_degrees, gamma_degrees)
-    a = parameters.horizontal_width / 2
-    b = parameters.vertical_width / 2
-    ah = np.abs(np.arctan2(x, z))
-    av = np.abs(np.arctan2(y, z))
-    inside = (ah < a) & (av < b)
-    full, minimum = parameters.full_intensity, parameters.minimum_colour_intensity
-    if parameters.use_full_intensity:
-        inside_values = np.full(ah.shape, full)
-    else:
-        with np.errstate(divide="ignore", invalid="ignore"):
-            ratio = np.maximum(np.where(a > 0, ah / a, np.inf), np.where(b > 0, av / b, np.inf))
-        inside_values = minimum + (1.0 - ratio) * (full - minimum)
-    values = np.where(inside, inside_values, parameters.outside_intensity)
-    region = np.zeros(values.shape, dtype=np.int8)
-    if parameters.edge_intensity != parameters.outside_intensity:
-        region += inside.astype(np.int8)
-    if parameters.invisible_behind:
-        hidden = z < 0.0
-        values = np.where(hidden, 0.0, values)
-        region += 2 * hidden.astype(np.int8)
+    shape = x.shape
+    light = parameters.light()
+    rule = rule_for(light.directional_class)
+    px, py, pz = (np.ascontiguousarray(np.broadcast_to(c, shape), dtype=np.float64).ravel() for c in (-x, y, z))
+    values, _, _ = rule.observers_reference(light, px, py, pz)
+    values = values.reshape(shape)
+    region = np.zeros(shape, dtype=np.int8)
+    # Which side of each jump: the lobe's edge (where the value inside differs from the value outside), the plane
+    # of a Cone's sections (where its two colours' intensities differ), z = 0 with invisible_behind.
+    if any(edge != parameters.outside_intensity for edge in parameters.edge_intensities):
+        indicator = dataclasses.replace(light, use_full_intensity=True, minimum_colour_intensity=0.0, secondary=None,
+                                        invisible_behind=False, has_plane=False,
+                                        primary=LightColour((1.0, 1.0, 1.0), 1.0))
+        _, inside, _ = rule_for(indicator.directional_class).observers_reference(indicator, px, py, pz)
+        region += (inside.reshape(shape) != SOURCE_NONE).astype(np.int8)
+    if parameters.has_plane and len(set(parameters.edge_intensities)) > 1:
+        region += 4 * (np.arctan2(y, z) >= parameters.plane_angular_offset).astype(np.int8)
+    if parameters.invisible_behind and parameters.directional_class != "Blend_Directional_Light":
+        region += 2 * (z < 0.0).astype(np.int8)
     # Around +-r (when a > pi/2) and +-u (when b > pi/2) the profile fans out: a negative label marks those
     # neighbourhoods, which are never held to the tolerance (see interpolation_error).
-    if a > math.pi / 2:
+    if parameters.horizontal_width / 2 > math.pi / 2:
         region = np.where(np.abs(x) > _COS_SINGULAR, np.int8(-1), region)
-    if b > math.pi / 2:
+    if parameters.vertical_width / 2 > math.pi / 2:
         region = np.where(np.abs(y) > _COS_SINGULAR, np.int8(-1), region)
     return values / parameters.scale, region
 
@@ -187,9 +230,9 @@ def interpolation_error(parameters: ProfileParameters, step: float, grid=None) -
     if parameters.invisible_behind:
         reach = max(reach, 90.0 + step)
     last_row = min(len(gammas) - 1, int(math.ceil(reach / step)))
-    # The profile depends on |x| and |y| only, so it is the same in the four quadrants of C, and so is the grid
-    # (every step divides 90): checking the cells of 0 <= C <= 90 checks them all.
-    quadrant_cells = int(round(90.0 / step))
+    # A profile that depends on |x| and |y| only is the same in the four quadrants of C, and so is the grid (every
+    # step divides 90): checking the cells of 0 <= C <= 90 checks them all. Others are checked all round.
+    quadrant_cells = int(round((90.0 if parameters.symmetric else 360.0) / step))
     worst = 0.0
     for fc, fg in _CELL_SAMPLES:
         i = np.arange(quadrant_cells)[:, None]
@@ -285,7 +328,7 @@ def write_ies(lights: Iterable[Light], tolerance: float, folder: str | os.PathLi
     written: dict[ProfileParameters, Path] = {}
     result: list[Path | None] = []
     for light in lights:
-        if light.lobe is None:
+        if light.lobe is None or light.is_source:
             result.append(None)
             continue
         parameters = ProfileParameters.of(light)
