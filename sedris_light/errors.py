@@ -1,7 +1,7 @@
-"""The one root exception of sedris-light.
+"""Every exception the library raises on purpose, under one root, :class:`SedrisLightError`.
 
-Everything the library raises on purpose derives from :class:`SedrisLightError`; the CLI catches that root and
-turns it into a located message and exit code 1. Anything else reaching the CLI is a bug (exit 3).
+Each takes what it reports in its constructor (a path, a pointer, a line, a sample's index). Which exit code a
+command gives for which exception is the command line's business (``cli/``), not the library's.
 """
 from __future__ import annotations
 
@@ -53,4 +53,31 @@ class OutputError(SedrisLightError):
 
 
 class EvaluationError(SedrisLightError):
-    """A sample that has no answer (an observer at the light, an angle pair that is no direction)."""
+    """A sample that has no answer (an observer at the light, an angle pair that is no direction); ``sample_index``
+    counts from 0 in the samples as given."""
+
+    def __init__(self, message: str, *, sample_index: int | None = None, **location):
+        super().__init__(message, **location)
+        self.sample_index = sample_index
+
+
+class SampleSyntaxError(SedrisLightError):
+    """A sample given on the command line that does not parse: an angle that is neither a number (radians) nor a
+    number directly followed by ``deg``, an ``--at`` that is not two angles, an ``--observer`` that is not three
+    numbers (a malformed command line)."""
+
+
+class SamplesFileError(SedrisLightError):
+    """A samples file that cannot be read or has a malformed header or row (``path`` and ``line`` say where)."""
+
+
+class UsdExportError(SedrisLightError):
+    """Lights that cannot go into one stage as asked: mixed SRFs, an unknown SRF, malformed samples."""
+
+
+class UsdImportError(SedrisLightError):
+    """A USD file that cannot be read back as lights (unreadable, or not a stage that sedris-light wrote)."""
+
+
+class PlotError(SedrisLightError):
+    """A plot that cannot be drawn: matplotlib missing, or an output format it does not write."""

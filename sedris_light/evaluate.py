@@ -30,22 +30,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import numerics
-from .errors import EvaluationError, SedrisLightError
+from .errors import EvaluationError, SampleSyntaxError, SamplesFileError, SedrisLightError  # noqa: F401
 from .lights import Light, Vec3
-
-
-class SampleSyntaxError(SedrisLightError):
-    """A sample given on the command line that does not parse: an angle that is neither a number (radians) nor a
-    number directly followed by ``deg``, an ``--at`` that is not two angles, an ``--observer`` that is not three
-    numbers. The CLI maps it to exit 2 (the command line itself is malformed)."""
-
 
 #: The same class, under the name the CLI catches for both ``--at`` and ``--observer``.
 AngleSyntaxError = SampleSyntaxError
-
-
-class SamplesFileError(SedrisLightError):
-    """A samples CSV that cannot be read or has a malformed header or row (``path`` and ``line`` say where)."""
 
 
 _NUMBER = re.compile(r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?")

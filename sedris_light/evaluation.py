@@ -128,7 +128,5 @@ def _as_matrix(values, columns: int, what: str) -> np.ndarray:
     finite = np.isfinite(matrix).all(axis=1)
     if not finite.all():
         k = int(np.flatnonzero(~finite)[0])
-        err = EvaluationError(f"sample {k} (counting from 0) has a value that is not a finite number")
-        err.sample_index = k
-        raise err
+        raise EvaluationError(f"sample {k} (counting from 0) has a value that is not a finite number", sample_index=k)
     return matrix

@@ -182,10 +182,8 @@ def _as_xyz(x, y=None, z=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 
 def _raise_at_light(light: Light, index: int) -> None:
-    err = EvaluationError(f"observer sample {index} (counting from 0) is at the light's position "
-                          f"{tuple(light.position)}: it sees the light from no direction")
-    err.sample_index = index
-    raise err
+    raise EvaluationError(f"observer sample {index} (counting from 0) is at the light's position "
+                          f"{tuple(light.position)}: it sees the light from no direction", sample_index=index)
 
 
 def _first_at_light(light: Light, xs, ys, zs) -> int:
@@ -340,17 +338,13 @@ def check_angle_pairs(h, v) -> np.ndarray:
     in_range = (ah <= _PI) & (av <= _PI)          # NaN fails both comparisons
     if not in_range.all():
         k = int(np.flatnonzero(~in_range)[0])
-        err = EvaluationError(f"angle sample {k} (counting from 0) ({float(h[k])!r}, {float(v[k])!r}) is outside [-pi, pi]")
-        err.sample_index = k
-        raise err
+        raise EvaluationError(f"angle sample {k} (counting from 0) ({float(h[k])!r}, {float(v[k])!r}) is outside [-pi, pi]", sample_index=k)
     in_plane = (ah == _HALF_PI) | (av == _HALF_PI)
     front = (ah < _HALF_PI) & (av < _HALF_PI)
     behind = (ah > _HALF_PI) & (av > _HALF_PI)
     ok = front | behind | in_plane
     if not ok.all():
         k = int(np.flatnonzero(~ok)[0])
-        err = EvaluationError(f"angle sample {k} (counting from 0) ({float(h[k])!r}, {float(v[k])!r}) is no direction: one angle "
-                              f"is in front of the light's plane (|angle| < pi/2), the other behind it (> pi/2)")
-        err.sample_index = k
-        raise err
+        raise EvaluationError(f"angle sample {k} (counting from 0) ({float(h[k])!r}, {float(v[k])!r}) is no direction: one angle "
+                              f"is in front of the light's plane (|angle| < pi/2), the other behind it (> pi/2)", sample_index=k)
     return behind

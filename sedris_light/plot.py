@@ -20,17 +20,13 @@ import numpy as np
 from . import numerics
 from .behaviours import rule_for
 from .atomic import write_with
-from .errors import SedrisLightError
+from .errors import PlotError, SedrisLightError  # noqa: F401
 from .lights import Light
 
 #: Samples along each axis of the picture.
 GRID = 401
 _FORMATS = {".png": "png", ".svg": "svg", ".pdf": "pdf"}
 _NO_DIRECTION_GREY = (0.55, 0.55, 0.55)
-
-
-class PlotError(SedrisLightError):
-    """A plot that cannot be drawn: matplotlib missing, or an output format it does not write."""
 
 
 def plot_extent(light: Light) -> float:

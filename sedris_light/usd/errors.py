@@ -1,17 +1,9 @@
-"""Errors of the USD export and import (all :class:`~sedris_light.errors.SedrisLightError`, so the CLI reports them)."""
+"""USD's own errors in the product's words (the exceptions themselves are in :mod:`sedris_light.errors`)."""
 from __future__ import annotations
 
 import re
 
-from ..errors import SedrisLightError
-
-
-class UsdExportError(SedrisLightError):
-    """Lights that cannot go into one stage as asked: mixed SRFs, an unknown SRF, malformed samples."""
-
-
-class UsdImportError(SedrisLightError):
-    """A USD file that cannot be read back as lights (unreadable, or not a stage that sedris-light wrote)."""
+from ..errors import UsdExportError, UsdImportError  # noqa: F401  (raised by the writer and the reader)
 
 
 def usd_reason(exc: Exception, default: str = "the USD library failed") -> str:
