@@ -101,10 +101,14 @@ class Issue:
     pointer: str
     line: int | None = None
     column: int | None = None
+    #: Where the issue is in an XML input, as an XPath (``/Transmittal/Point[2]/@id``); None for JSON inputs and for
+    #: a file that does not parse. A step carries a position ``[n]`` (1-based, among siblings of the same name) only
+    #: when its parent has more than one child of that name; a field, id or associations is the attribute ``@name``.
+    xpath: str | None = None
 
     def to_dict(self) -> dict:
         return {"code": self.code, "severity": self.severity, "message": self.message,
-                "pointer": self.pointer, "line": self.line, "column": self.column}
+                "pointer": self.pointer, "line": self.line, "column": self.column, "xpath": self.xpath}
 
 
 def escape_token(token: str) -> str:
@@ -120,19 +124,24 @@ def pointer_tokens(pointer: str) -> list[str]:
 
 
 def make_issue(code: str, message: str, pointer: str, line: int | None = None,
-               column: int | None = None) -> Issue:
+               column: int | None = None, xpath: str | None = None) -> Issue:
     """An issue with the severity the registry gives its code (an unknown code is a bug, so KeyError)."""
-    return Issue(code, CODES[code].severity, message, pointer, line, column)
+    return Issue(code, CODES[code].severity, message, pointer, line, column, xpath)
 
 
 def format_issue(path: str | None, issue: Issue) -> str:
-    """One line a person can read: ``file:line:column pointer — severity: message [code]``."""
+    """One line a person can read: ``file:line:column pointer (xpath) — severity: message [code]``.
+
+    The XPath, in parentheses after the pointer, appears only for an issue located in an XML input.
+    """
     where = path or "<input>"
     if issue.line is not None:
         where += f":{issue.line}"
         if issue.column is not None:
             where += f":{issue.column}"
     pointer = issue.pointer if issue.pointer else '""'
+    if issue.xpath is not None:
+        pointer += f" ({issue.xpath})"
     return f"{where} {pointer} — {issue.severity}: {issue.message} [{issue.code}]"
 
 
