@@ -140,10 +140,10 @@ def _collector_paused():
 def _located(issue: Issue, locate) -> Issue:
     if issue.line is not None:
         return issue
-    line, column = locate(issue.pointer)
-    if line is None:
+    position = locate(issue.pointer)  # (line, column), or (line, column, xpath) from an XML input
+    if position[0] is None:
         return issue
-    return Issue(issue.code, issue.severity, issue.message, issue.pointer, line, column)
+    return Issue(issue.code, issue.severity, issue.message, issue.pointer, *position)
 
 
 def check_file(path: str | os.PathLike, max_bytes: int = DEFAULT_MAX_BYTES) -> Loaded:

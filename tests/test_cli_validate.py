@@ -47,7 +47,9 @@ def test_text_report_is_located(cli):
     code, out, _ = cli("validate", path)
     assert code == 1
     line = out.splitlines()[0]
-    assert line.startswith(f"{path}:13 /objects/0/components/2/fields/index — error:")
+    column = path.read_text().splitlines()[12].index(' index="') + 2  # the attribute's name, 1-based
+    assert line.startswith(f"{path}:13:{column} /objects/0/components/2/fields/index "
+                           "(/Transmittal/Point/Colour_Index/@index) — error:")
     assert line.endswith("[field-range]")
 
 

@@ -6,6 +6,10 @@ types that the model declares, with SPEC 2's grammar: booleans ``SE_TRUE``/``SE_
 as decimal digits with an optional sign, reals in the JSON number grammar, vectors and sets space-separated. A value
 outside the grammar is kept as its string, so the model reports it as a type error at its field, the same issue
 (code and pointer) that the JSON encoding gives.
+
+Every issue of a document that parses is also placed in XML terms: line and column of the element's ``<`` (of the
+attribute's name, for a field), and an XPath (see _Locator). They are worked out from the text only when a file has
+issues, so reading a clean file costs nothing for them.
 """
 from __future__ import annotations
 
@@ -17,7 +21,7 @@ from typing import Any
 from lxml import etree
 
 from ..issues import Issue, make_issue, pointer_tokens
-from . import RawDocument, ReadFailure
+from . import LineIndex, RawDocument, ReadFailure
 from .json_format import decode_text
 
 _NUMBER_PATTERN = r"-?(?:0|[1-9][0-9]*)(?:\.[0-9]+)?(?:[eE][+-]?[0-9]+)?"
@@ -52,7 +56,9 @@ def parse(data: bytes) -> etree._Element:
         raise ReadFailure(_syntax_issue(exc)) from None
     docinfo = root.getroottree().docinfo
     if docinfo.doctype or docinfo.internalDTD is not None or docinfo.externalDTD is not None:
-        raise ReadFailure(make_issue("xml-doctype", "XML with a DOCTYPE is refused", "", 1, None))
+        match = _DECLARATION.search(data)
+        line, column = _line_column(data, match.start()) if match else (1, 1)
+        raise ReadFailure(make_issue("xml-doctype", "XML with a DOCTYPE is refused", "", line, column))
     return root
 
 
@@ -66,15 +72,20 @@ def _checked(data: bytes) -> bytes:
     first_element = _FIRST_ELEMENT.search(data)
     match = _DECLARATION.search(data, 0, first_element.start() if first_element else len(data))
     if match:
-        line = data.count(b"\n", 0, match.start()) + 1
         raise ReadFailure(make_issue("xml-doctype", "XML with a DOCTYPE or an entity declaration is refused "
-                                     "(never expanded or fetched)", "", line, None))
+                                     "(never expanded or fetched)", "", *_line_column(data, match.start())))
     declared = _ENCODING.match(data)
     if declared and declared.group(1).decode("ascii", "replace").lower() not in _UTF8_NAMES:
         name = declared.group(1).decode("ascii", "replace")
         raise ReadFailure(make_issue("encoding-invalid", f"the XML declaration says encoding={name!r}; "
                                      "sedris-light files are UTF-8", "", 1, declared.start(1) + 1))
     return data
+
+
+def _line_column(data: bytes, offset: int) -> tuple[int, int]:
+    """1-based line and column, in characters, of a byte offset (for the one issue of a file that is refused)."""
+    line_start = data.rfind(b"\n", 0, offset) + 1
+    return data.count(b"\n", 0, offset) + 1, len(data[line_start:offset].decode("utf-8", "replace")) + 1
 
 
 def _syntax_issue(exc: etree.XMLSyntaxError) -> Issue:
@@ -98,17 +109,23 @@ def read(data: bytes) -> RawDocument:
     if plain is not None:
         return plain
     root = parse(data)
+    locate = _Locator(data)
     issues: list[Issue] = []
     if root.tag != "Transmittal":
         raise ReadFailure(make_issue("root-invalid", f"the root element is <{_tag_name(root)}>, not <Transmittal>",
-                                     "", root.sourceline, None))
+                                     "", *locate("")))
     tree: dict[str, Any] = {}
     for name, value in _attributes(root):
         tree[name] = value
     _check_text(root, "", issues)
-    tree["objects"] = [_element_to_object(child, f"/objects/{i}", issues, 1)
-                       for i, child in enumerate(_children(root))]
-    return RawDocument(tree=tree, encoding="xml", locate=_Locator(root), issues=issues)
+    try:
+        tree["objects"] = [_element_to_object(child, f"/objects/{i}", issues, 1)
+                           for i, child in enumerate(_children(root))]
+    except ReadFailure as failure:
+        issue = failure.issue
+        raise ReadFailure(make_issue(issue.code, issue.message, issue.pointer, *locate(issue.pointer))) from None
+    # The issues found here carry no position: check_bytes has the locator place them with the model's issues.
+    return RawDocument(tree=tree, encoding="xml", locate=locate, issues=issues)
 
 
 _MAX_DEPTH = 200
@@ -128,8 +145,8 @@ def _read_plain(data: bytes) -> RawDocument | None:
     """The tree of a plain document (it parses, its root is <Transmittal>, no element is in a namespace or nested
     deeper than _MAX_DEPTH, and it holds no text but whitespace), in one pass of the parser that builds no element
     tree: the same tree as the full reader gives, with no issues. None for any other document, which the full
-    reader then reads and reports on. Lines for the model's issues come from a tree parsed only when one is asked
-    for (see _LazyLocator).
+    reader then reads and reports on. Positions for the model's issues are found only when one is asked for
+    (see _Locator).
 
     The conversions are _convert's, written out: this runs once per element of a large file.
     """
@@ -213,36 +230,19 @@ def _read_plain(data: bytes) -> RawDocument | None:
         return None
     tree = found["tree"]
     tree["objects"] = objects
-    return RawDocument(tree=tree, encoding="xml", locate=_LazyLocator(data))
+    return RawDocument(tree=tree, encoding="xml", locate=_Locator(data))
 
 
 _FIELD_KINDS: dict[str, dict[str, str]] = {}
 
 
-class _LazyLocator:
-    """_Locator over the element tree of the document, parsed on first use."""
-
-    def __init__(self, data: bytes):
-        self.data = data
-        self.locator: _Locator | None = None
-
-    def __call__(self, pointer: str) -> tuple[int | None, int | None]:
-        if self.locator is None:
-            try:
-                self.locator = _Locator(parse(self.data))
-            except ReadFailure:  # the two parses disagree (a bug): an issue without a line, not a crash
-                return None, None
-        return self.locator(pointer)
-
-
 def _element_to_object(element: etree._Element, pointer: str, issues: list[Issue], depth: int) -> dict:
     if depth > _MAX_DEPTH:
-        raise ReadFailure(make_issue("nesting-too-deep", f"objects nested deeper than {_MAX_DEPTH}", pointer,
-                                     element.sourceline, None))
+        raise ReadFailure(make_issue("nesting-too-deep", f"objects nested deeper than {_MAX_DEPTH}", pointer))
     name = _tag_name(element)
     if not isinstance(element.tag, str) or element.tag.startswith("{"):
         issues.append(make_issue("xml-content", f"element <{name}> is in a namespace; the format uses none",
-                                 pointer, element.sourceline, None))
+                                 pointer))
     obj: dict[str, Any] = {"class": name}
     kinds = field_kinds(name)
     fields: dict[str, Any] = {}
@@ -288,7 +288,7 @@ def _check_text(element: etree._Element, pointer: str, issues: list[Issue]) -> N
     texts = [element.text] + [c.tail for c in element]
     if any(t and t.strip() for t in texts):
         issues.append(make_issue("xml-content", f"<{_tag_name(element)}> holds text; values are attributes",
-                                 pointer, element.sourceline, None))
+                                 pointer))
 
 
 def _tag_name(element: etree._Element) -> str:
@@ -353,36 +353,176 @@ def _kind(annotation: Any) -> str:
 
 # ------------------------------------------------------------------------------------------------ locate
 
-class _Locator:
-    """Maps pointers to source lines; the children of each element walked are listed once, so that many issues
-    under one wide element (a million top-level objects) take linear time, not quadratic."""
+# One piece of markup of a well-formed document (lxml has parsed it before anything is located): a comment, CDATA
+# section or processing instruction (group 1, skipped), an end tag (group 2), or a start tag, which is an
+# empty-element tag when group 3 matched. Outside quoted attribute values a start tag holds no "/" but the one
+# before its ">", and a value holds no "<", so the pattern cannot stop inside a value.
+_MARKUP = re.compile(r"""<(?:(!--.*?-->|!\[CDATA\[.*?\]\]>|\?.*?\?>)|(/)[^>]*>"""
+                     r"""|[^"'>/]*(?:(?:"[^"]*"|'[^']*')[^"'>/]*)*(/)?>)""", re.S)
+_TAG_NAME = re.compile(r"[^\s/>]+")
+_ATTRIBUTE = re.compile(r"""\s+([^\s=]+)\s*=\s*(?:"[^"]*"|'[^']*')""")
+Position = tuple[int | None, int | None, str | None]
 
-    def __init__(self, root: etree._Element):
-        self.root = root
-        self._children: dict[etree._Element, list[etree._Element]] = {}
 
-    def children(self, element: etree._Element) -> list[etree._Element]:
+class _SourceMap:
+    """Where each element of a document starts in its text, and how the elements nest, from one scan of the text.
+
+    Elements are numbered in document order (the root is 0), which is the order of their start tags; an element's
+    subtree is the elements numbered from it up to ``ends[element]``, so its children are found by hopping from
+    subtree to subtree, without a list per element. Children, XPath steps and attribute offsets are worked out per
+    element when first asked for and kept, so that many issues under one wide element take linear time.
+    """
+
+    def __init__(self, text: str):
+        self.text = text
+        self.line_column = LineIndex(text)
+        starts: list[int] = []
+        ends: list[int] = []
+        open_elements: list[int] = []
+        for match in _MARKUP.finditer(text):
+            kind = match.lastindex
+            if kind is None:  # a start tag
+                open_elements.append(len(starts))
+                starts.append(match.start())
+                ends.append(0)
+            elif kind == 3:   # an empty-element tag
+                starts.append(match.start())
+                ends.append(len(starts))
+            elif kind == 2:   # an end tag
+                ends[open_elements.pop()] = len(starts)
+        if open_elements or not starts:
+            raise ValueError("the text does not nest as a parsed document does")
+        self.starts, self.ends = starts, ends
+        self._children: dict[int, list[int]] = {}
+        self._steps: dict[int, list[str]] = {}
+        self._attributes: dict[int, dict[str, int]] = {}
+
+    def name(self, element: int) -> str:
+        """The element's name as written (with its prefix, if any)."""
+        return _TAG_NAME.match(self.text, self.starts[element] + 1).group()
+
+    def children(self, element: int) -> list[int]:
         found = self._children.get(element)
         if found is None:
-            found = self._children[element] = _children(element)
+            found = []
+            child, end, ends = element + 1, self.ends[element], self.ends
+            while child < end:
+                found.append(child)
+                child = ends[child]
+            self._children[element] = found
         return found
 
-    def __call__(self, pointer: str) -> tuple[int | None, int | None]:
-        element = self.root
-        tokens = pointer_tokens(pointer)
-        i = 0
-        while i < len(tokens):
-            token = tokens[i]
-            if token in ("objects", "components") and i + 1 < len(tokens) and tokens[i + 1].isdigit():
-                children = self.children(element)
-                index = int(tokens[i + 1])
-                if index >= len(children):
-                    break
-                element = children[index]
-                i += 2
-                continue
-            break  # fields/…, associations/…, id, class: all on this element
-        return element.sourceline, None
+    def steps(self, element: int) -> list[str]:
+        """The XPath step of each child: its name, with its position among same-named siblings only when it has
+        such siblings (``Point[2]``; a lone ``Location_3D`` stays ``Location_3D``)."""
+        found = self._steps.get(element)
+        if found is None:
+            names = [self.name(child) for child in self.children(element)]
+            counts: dict[str, int] = {}
+            for name in names:
+                counts[name] = counts.get(name, 0) + 1
+            seen: dict[str, int] = {}
+            found = []
+            for name in names:
+                if counts[name] == 1:
+                    found.append(name)
+                else:
+                    seen[name] = seen.get(name, 0) + 1
+                    found.append(f"{name}[{seen[name]}]")
+            self._steps[element] = found
+        return found
+
+    def attribute(self, element: int, name: str) -> int | None:
+        """The offset of an attribute's name in the element's start tag, or None when the tag has no such one."""
+        found = self._attributes.get(element)
+        if found is None:
+            found = {}
+            text, position = self.text, _TAG_NAME.match(self.text, self.starts[element] + 1).end()
+            while (match := _ATTRIBUTE.match(text, position)) is not None:
+                found[match.group(1)] = match.start(1)
+                position = match.end()
+            self._attributes[element] = found
+        return found.get(name)
+
+
+class _Locator:
+    """Maps a pointer to the line, column and XPath of what it names in the XML source.
+
+    An object is its element, at the ``<`` of its start tag; a field (``…/fields/name``), ``id`` or
+    ``associations`` is its attribute, at the attribute's name; a top-level member (``/format``) is an attribute
+    of <Transmittal>. What the element lacks (a missing field) is located at the element. The line is the line of
+    that character: for a start tag spread over several lines this is where the tag opens, not where it closes
+    (which is the line lxml gives as ``sourceline``). Columns are 1-based and count characters, as lxml's do.
+
+    Nothing is done until the first call (a file without issues pays nothing): the text is then decoded and
+    scanned once (_SourceMap), and each pointer is walked from the root.
+    """
+
+    def __init__(self, data: bytes):
+        self.data = data
+        self._map: _SourceMap | None = None
+        self._failed = False
+        # The object part of a pointer -> its element, its XPath, and whether the whole part was found: the issues
+        # of one object (a hundred thousand unknown fields on one element) walk the tree once.
+        self._elements: dict[str, tuple[int, str, bool]] = {}
+
+    def source_map(self) -> _SourceMap | None:
+        if self._map is None and not self._failed:
+            try:
+                self._map = _SourceMap(decode_text(self.data))
+            except (ReadFailure, ValueError, IndexError):  # the scan and lxml disagree (a bug): no position,
+                self._failed = True                       # not a crash
+        return self._map
+
+    def __call__(self, pointer: str) -> Position:
+        source = self.source_map()
+        if source is None:
+            return None, None, None
+        head = _OBJECT_STEPS.match(pointer).end()
+        found = self._elements.get(pointer[:head])
+        if found is None:
+            found = self._elements[pointer[:head]] = _walk(source, pointer[:head])
+        element, xpath, complete = found
+        offset = source.starts[element]
+        if complete and head < len(pointer):
+            attribute = _attribute_named(pointer_tokens(pointer[head:]), top_level=element == 0)
+            at = source.attribute(element, attribute) if attribute is not None else None
+            if at is not None:
+                offset = at
+                xpath += "/@" + attribute
+        line, column = source.line_column(offset)
+        return line, column, xpath
+
+
+# The steps of a pointer from the root down to an object: /objects/<i>, then /components/<j> at each level.
+_OBJECT_STEPS = re.compile(r"(?:/(?:objects|components)/[0-9]+(?=/|\Z))*")
+
+
+def _walk(source: _SourceMap, steps: str) -> tuple[int, str, bool]:
+    """The element that a pointer's object steps lead to (or the deepest that exists), its XPath, and whether
+    every step was found."""
+    element = 0
+    path = ["", source.name(0)]
+    tokens = steps.split("/")
+    for i in range(2, len(tokens), 2):
+        children = source.children(element)
+        index = int(tokens[i])
+        if index >= len(children):
+            return element, "/".join(path), False
+        path.append(source.steps(element)[index])
+        element = children[index]
+    return element, "/".join(path), True
+
+
+def _attribute_named(rest: list[str], top_level: bool) -> str | None:
+    """The attribute that the rest of a pointer (after its element) names, if it names one."""
+    if not rest:
+        return None
+    if top_level:
+        return rest[0] if rest[0] != "objects" else None
+    if rest[0] == "fields":
+        return rest[1] if len(rest) > 1 else None
+    return rest[0] if rest[0] in _RESERVED else None
 
 
 # ------------------------------------------------------------------------------------------------- write
