@@ -442,9 +442,14 @@ def _value_message(cls: str, name: str, kind: str, error: dict, overflow: bool) 
     return f"{name}: {error['msg']} (got {got})"
 
 
+_SUGGEST_MAX_LENGTH = 200
+
+
 def nearest_name(name: str, candidates) -> str | None:
     """The candidate nearest to a misspelt ``name`` (difflib's ratio, case-insensitively), or None."""
     import difflib
+    if len(name) > _SUGGEST_MAX_LENGTH:   # difflib is quadratic: a name this long is no misspelling anyway
+        return None
     lowered = {c.lower(): c for c in candidates}
     found = difflib.get_close_matches(name.lower(), list(lowered), n=1, cutoff=0.75)
     return lowered[found[0]] if found else None

@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from sedris_light.numerics import SOURCE_NAMES
 from sedris_light.usd import LightGroup, read_stage, write_stage
 from test_usd_helpers import assert_valid
 
@@ -62,7 +63,7 @@ def test_runway_with_samples_and_ies(tmp_path):
         if light.lobe is None:
             return None
         intensity, source = numerics.angle_intensity(light, hh, vv)
-        return LightSamples(hh, vv, intensity, [numerics.SOURCE_NAMES[int(s)] for s in source])
+        return LightSamples(hh, vv, intensity, [SOURCE_NAMES[int(s)] for s in source])
 
     target = tmp_path / "runway.usdc"
     summary = write_stage([group], target, sources=["runway.json"], version="test", samples=samples,

@@ -14,7 +14,8 @@ from typing import Any, Callable
 
 from ..issues import Issue
 
-Location = tuple[int | None, int | None]
+#: (line, column) of a pointer in the source, and for XML its XPath too (None where unknown).
+Location = tuple[int | None, int | None] | tuple[int | None, int | None, str | None]
 
 
 @dataclass
