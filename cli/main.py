@@ -1,7 +1,7 @@
 """``sedris-light``: a thin click front end over the library.
 
 Each command builds one frozen options object, calls the library, and turns the result into output and an exit
-code (SPEC 6): 0 fine, 1 an input has errors (or warnings under --strict) or a named input/light/row is wrong,
+code: 0 fine, 1 an input has errors (or warnings under --strict) or a named input/light/row is wrong,
 2 a malformed command line, 3 an internal error, 130 on Ctrl-C. Data goes to stdout, messages to stderr; a user's
 mistake is one located message, never a traceback.
 """
@@ -28,14 +28,26 @@ if __name__ == "__main__" or os.path.basename(sys.argv[0] if sys.argv else "").s
 
 import traceback  # noqa: E402
 
+from . import firstrun  # noqa: E402
+
+# Before anything can import numba, which reads NUMBA_CACHE_DIR once, at import.
+firstrun.configure_numba_cache()
+
 import click  # noqa: E402
 
 from sedris_light import __version__  # noqa: E402
-from sedris_light.errors import SedrisLightError  # noqa: E402
+from sedris_light.errors import InvalidTransmittal, SedrisLightError  # noqa: E402
+from sedris_light.report import issue_line  # noqa: E402
 
-from .commands import register  # noqa: E402
+from .convert import convert  # noqa: E402
+from .evaluate import evaluate  # noqa: E402
+from .import_ import import_  # noqa: E402
+from .plot import plot  # noqa: E402
+from .schema import schema  # noqa: E402
+from .validate import validate  # noqa: E402
 
 CONTEXT = {"help_option_names": ["-h", "--help"], "max_content_width": 100}
+COMMANDS = (validate, evaluate, convert, import_, plot, schema)
 
 
 @click.group(context_settings=CONTEXT)
@@ -44,7 +56,8 @@ def cli() -> None:
     """Validate SEDRIS light points, evaluate what an observer sees, and export them to OpenUSD."""
 
 
-register(cli)
+for _command in COMMANDS:
+    cli.add_command(_command)
 
 
 class Terminated(KeyboardInterrupt):
@@ -83,9 +96,18 @@ def run(argv: list[str] | None = None) -> int:
         return _interrupted(exc.__cause__)
     except KeyboardInterrupt as exc:
         return _interrupted(exc)
+    except click.UsageError as exc:  # one line, in the product's words, and where to read more
+        command = exc.ctx.command_path if exc.ctx is not None else "sedris-light"
+        click.echo(f"error: {exc.format_message()} (see '{command} --help')", err=True)
+        return exc.exit_code
     except click.ClickException as exc:
         exc.show()
         return exc.exit_code
+    except InvalidTransmittal as exc:  # each error already reads "file:line:column pointer — error: …"
+        for issue in exc.issues:
+            if issue.severity == "error":
+                click.echo(issue_line(exc.path, issue), err=True)
+        return 1
     except SedrisLightError as exc:
         click.echo(f"error: {exc.located()}", err=True)
         return 1

@@ -1,10 +1,31 @@
-"""Two reporters of the same batch result: text for people, JSON (SPEC 6) for pipelines."""
+"""Reporters of a batch result: text for people, JSON (SPEC 6) for pipelines.
+
+:data:`REPORTERS` is the registry the command line's ``--format`` takes its choices from; :func:`issue_line` is the
+one wording of an issue, used by the text report and by every command that prints its inputs' warnings.
+"""
 from __future__ import annotations
 
 import json
+from typing import TYPE_CHECKING, Callable
 
-from .batch import Report
-from .issues import format_issue
+from .issues import Issue, format_issue
+
+if TYPE_CHECKING:  # the batch module pulls in the whole reading stack; the CLI imports this one at start-up
+    from .batch import Report
+
+
+def issue_line(path: str | None, issue: Issue) -> str:
+    """One line a person can read: ``file:line:column pointer — severity: message [code]``.
+
+    An issue about the file as a whole (missing, unreadable, empty, too large) has the empty pointer and no line;
+    it is shown without a pointer, since ``""`` there reads as noise rather than as "the whole document".
+    """
+    line = format_issue(path, issue)
+    where = path or "<input>"
+    empty_pointer = f'{where} "" — '
+    if issue.pointer == "" and issue.line is None and line.startswith(empty_pointer):
+        line = f"{where} — " + line[len(empty_pointer):]
+    return line
 
 
 def render_json(report: Report) -> str:
@@ -12,13 +33,17 @@ def render_json(report: Report) -> str:
 
 
 def render_text(report: Report) -> str:
-    """One line per issue (``file:line:column pointer — severity: message [code]``)."""
+    """One line per issue (see :func:`issue_line`)."""
     lines = []
     for result in report.files:
-        lines.extend(format_issue(result.path, issue) for issue in result.issues)
+        lines.extend(issue_line(result.path, issue) for issue in result.issues)
         if result.issues_left_out:
             lines.append(f"{result.path}: … and {result.issues_left_out} more issue(s) left out (--max-issues)")
     return "".join(line + "\n" for line in lines)
+
+
+#: ``--format`` name → reporter (a batch report in, the text for stdout out).
+REPORTERS: dict[str, Callable[[Report], str]] = {"text": render_text, "json": render_json}
 
 
 def summary_line(report: Report) -> str:

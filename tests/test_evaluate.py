@@ -71,7 +71,7 @@ def test_read_positions_and_angles(tmp_path):
 @pytest.mark.parametrize("text, line, message", [
     ("x,y\n1,2\n", 1, "header"), ("X,Y,Z\n", 1, "header"), ("x,y,z,w\n", 1, "header"), ("", 1, "empty"),
     ("\n\nh,v\n1,2\n\n1\n", 6, "expected 2 values"), ("x,y,z\n1,2,3\n1,2,inf\n", 3, "not a finite number"),
-    ("h,v\n10deg,0\n", 2, "not a finite number"), ("h,v\n1,1e999\n", 2, "not a finite number"),
+    ("h,v\n10 deg,0\n", 2, "not a finite number"), ("h,v\n1,1e999\n", 2, "not a finite number"),
     ("h,v\n1,2,\n", 2, "expected 2 values"), ("h,v\n1;2\n", 2, "expected 2 values"),
 ])
 def test_read_samples_errors_name_the_file_and_line(tmp_path, text, line, message):

@@ -1,0 +1,188 @@
+"""What the commands share at run time: reading inputs (files or stdin) with their warnings, writing data to a file
+or stdout, and progress on a terminal."""
+from __future__ import annotations
+
+import contextlib
+import sys
+from typing import Iterable, Iterator
+
+import click
+
+from sedris_light.errors import SedrisLightError
+from sedris_light.report import issue_line
+
+from .options import STDIO, InputOptions
+
+#: How an input read from stdin is named in messages.
+STDIN_NAME = "<stdin>"
+
+
+class StrictWarnings(SedrisLightError):
+    """--strict and at least one warning: the command stops before writing anything."""
+
+
+def read_transmittal(path: str, options: InputOptions):
+    """One input as a usable :class:`~sedris_light.api.Loaded`; its warnings are printed to stderr (unless
+    --quiet), each in validate's words; its errors raise InvalidTransmittal (printed by the caller)."""
+    from sedris_light.api import check_file
+    from sedris_light.errors import InvalidTransmittal
+    if path == STDIO:
+        from sedris_light.streams import check_stream
+        loaded = check_stream(sys.stdin.buffer, STDIN_NAME, options.input_format, options.max_bytes)
+    else:
+        loaded = check_file(path, options.max_bytes)
+    show_warnings(loaded.path, loaded.issues, options)
+    if not loaded.ok:
+        raise InvalidTransmittal(loaded.path, loaded.issues)
+    return loaded
+
+
+def read_transmittals(paths: Iterable[str], options: InputOptions, progress=None) -> list:
+    """Every input (see :func:`read_transmittal`); under --strict, a warning in any of them stops the command once
+    all have been read and their warnings printed."""
+    loaded = []
+    for path in paths:
+        loaded.append(read_transmittal(path, options))
+        if progress is not None:
+            progress()
+    check_strict(loaded, options)
+    return loaded
+
+
+def show_warnings(path: str, issues, options: InputOptions) -> None:
+    if options.quiet:
+        return
+    for issue in issues:
+        if issue.severity == "warning":
+            click.echo(issue_line(path, issue), err=True)
+
+
+def check_strict(loaded, options: InputOptions) -> None:
+    if not options.strict:
+        return
+    count = sum(1 for item in loaded for issue in item.issues if issue.severity == "warning")
+    if count:
+        raise StrictWarnings(f"{count} {plural(count, 'warning')} under --strict: nothing written")
+
+
+def note(message: str, options: InputOptions) -> None:
+    """A message about what was done ("wrote …"), on stderr; --quiet leaves it out."""
+    if not options.quiet:
+        click.echo(message, err=True)
+
+
+def plural(count: int, word: str, words: str | None = None) -> str:
+    return word if count == 1 else (words or word + "s")
+
+
+def to_stdout(output: str | None) -> bool:
+    return output is None or output == STDIO
+
+
+#: Output to stdout is held back until it reaches this size: a typical result is then all or nothing (an error
+#: part-way leaves stdout empty), while a large one still streams in constant memory.
+HOLD_BACK_BYTES = 8 << 20
+
+
+def write_pieces(pieces: Iterable[str], output: str | None) -> None:
+    """Text pieces to stdout (``output`` None or ``-``), or to a file, atomically (a failure part-way leaves no
+    partial file). On stdout, the first :data:`HOLD_BACK_BYTES` are held until the end or until there are more;
+    past that, a failure leaves what was written, and the exit code says it is incomplete."""
+    if to_stdout(output):
+        held: list[str] | None = []
+        size = 0
+        for piece in pieces:
+            if held is None:
+                sys.stdout.write(piece)
+                continue
+            held.append(piece)
+            size += len(piece)
+            if size >= HOLD_BACK_BYTES:
+                sys.stdout.write("".join(held))
+                held = None
+        if held:
+            sys.stdout.write("".join(held))
+        sys.stdout.flush()
+        return
+    from sedris_light.atomic import write_with
+
+    def write(tmp) -> None:
+        with open(tmp, "w", encoding="utf-8", newline="") as fh:
+            for piece in pieces:
+                fh.write(piece)
+    write_with(output, write)
+
+
+def write_data(data: bytes, output: str | None) -> None:
+    """Bytes to stdout (``output`` None or ``-``) or to a file, atomically."""
+    if to_stdout(output):
+        sys.stdout.flush()
+        sys.stdout.buffer.write(data)
+        sys.stdout.buffer.flush()
+        return
+    from sedris_light.atomic import write_bytes
+    write_bytes(output, data)
+
+
+def on_terminal() -> bool:
+    """Whether stderr is a terminal (a person watching), where progress is shown."""
+    try:
+        return sys.stderr.isatty()
+    except (AttributeError, ValueError):  # replaced or closed
+        return False
+
+
+class Progress:
+    """Progress bars on stderr, one per phase (``reading``, ``writing``, ``saving``, ``validating``), when stderr
+    is a terminal and the phase has at least ``threshold`` steps; nothing otherwise.
+
+    :meth:`update` takes ``(phase, done, total)``, the shape of the USD writer's ``progress`` callback;
+    :meth:`step` advances the current phase by one.
+    """
+
+    def __init__(self, enabled: bool | None = None, threshold: int = 20):
+        self.enabled = on_terminal() if enabled is None else enabled
+        self.threshold = threshold
+        self.phase: str | None = None
+        self.bar = None
+        self.done = 0
+
+    def start(self, phase: str, total: int) -> None:
+        self.close()
+        self.phase, self.done = phase, 0
+        if self.enabled and total >= self.threshold:
+            self.bar = click.progressbar(length=total, label=phase, file=sys.stderr)
+            self.bar.__enter__()
+
+    def step(self, *_ignored) -> None:
+        self.done += 1
+        if self.bar is not None:
+            self.bar.update(1)
+
+    def update(self, phase: str, done: int, total: int) -> None:
+        if phase != self.phase:
+            self.start(phase, total)
+        if self.bar is not None and done > self.done:
+            self.bar.update(done - self.done)
+        self.done = max(self.done, done)
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.__exit__(None, None, None)
+            self.bar = None
+        self.phase = None
+
+    def __enter__(self) -> Progress:
+        return self
+
+    def __exit__(self, *exc) -> bool:
+        self.close()
+        return False
+
+
+@contextlib.contextmanager
+def phase_line(phase: str, enabled: bool) -> Iterator[None]:
+    """A one-line ``phase…`` notice for a step that reports no progress of its own."""
+    if enabled:
+        click.echo(f"{phase}…", err=True)
+    yield

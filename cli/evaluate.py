@@ -1,0 +1,118 @@
+"""``sedris-light evaluate``: what an observer sees of each light, at plane angles or observer positions."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import click
+
+from . import firstrun
+from .common import read_transmittals, write_pieces
+from .options import InputOptions, common_options, input_options, need_input_format
+
+#: The choices of --format: the keys of sedris_light.evaluate.SAMPLE_WRITERS (a test holds them equal; that module
+#: imports numpy, too heavy to load for --help).
+SAMPLE_FORMATS = ("json", "csv")
+
+
+@dataclass(frozen=True)
+class EvaluateOptions:
+    input: str
+    light_ids: tuple[str, ...]
+    at: tuple[str, ...]                # as written, parsed when the command runs
+    observers: tuple[str, ...]
+    samples_file: str | None
+    output_format: str
+    output: str | None                 # None or "-": stdout
+    common: InputOptions
+
+
+def _checked(option: str):
+    """Parse each value as the command runs would, so that a malformed one is exit 2 before anything is read."""
+    def callback(ctx, param, values):
+        from sedris_light.evaluate import SampleSet, SampleSyntaxError
+        try:
+            SampleSet.from_option(option, values)
+        except SampleSyntaxError as exc:
+            raise click.BadParameter(str(exc)) from None
+        return tuple(values)
+    return callback
+
+
+@click.command(epilog="""\b
+Plane angles: in the light's frame (x along its horizontal axis, y along its
+vertical axis, z along its direction), an observer at offset (x, y, z) from the
+light sees it at h = atan2(x, z) and v = atan2(y, z), each within [-pi, pi].
+The lobe is |h| < horizontal_width/2 and |v| < vertical_width/2.
+
+\b
+Examples:
+  sedris-light evaluate samples/pyramid-example-1.json --at 0.177,0
+  sedris-light evaluate runway.json --light thr09-01 --at 10deg,2deg --format csv
+  sedris-light evaluate runway.json --observer 120,-40,3 -o seen.json
+  printf 'h,v\\n0,0\\n10deg,0\\n' > hv.csv
+  sedris-light evaluate runway.json --samples hv.csv
+  cat t.xml | sedris-light evaluate - --input-format xml --at 0,0""")
+@click.argument("input")
+@click.option("--light", "light_ids", multiple=True, metavar="ID", help="A light's id (repeatable; default: all).")
+@click.option("--at", multiple=True, callback=_checked("--at"), metavar="H,V",
+              help="Plane angles (see below), each in radians or a number directly followed by deg, e.g. 10deg,-2deg "
+                   "(repeatable).")
+@click.option("--observer", "observers", multiple=True, callback=_checked("--observer"), metavar="X,Y,Z",
+              help="An observer position in the transmittal's SRF, metres (repeatable).")
+@click.option("--samples", "samples_file", default=None, metavar="FILE.csv",
+              help="Samples from a CSV with the header x,y,z (observer positions) or h,v (plane angles, radians or "
+                   "10deg); one a row, blank lines skipped. Obeys --max-bytes.")
+@click.option("--format", "output_format", type=click.Choice(SAMPLE_FORMATS), default="json", show_default=True,
+              help="json or csv (columns light,h,v,intensity,colour,r,g,b,visible).")
+@click.option("-o", "--output", default=None, metavar="FILE|-",
+              help="Write the samples to FILE (atomically) instead of stdout ('-' is stdout).")
+@input_options
+def evaluate(input, light_ids, at, observers, samples_file, output_format, output, max_bytes, input_format,
+             strict, quiet):
+    """The intensity and colour an observer sees, per light and sample.
+
+    INPUT is a transmittal (.json or .xml), or '-' to read one from stdin (with --input-format). Give exactly one
+    of --at, --observer, --samples.
+    """
+    if sum([bool(at), bool(observers), samples_file is not None]) != 1:
+        raise click.UsageError("give exactly one of --at, --observer, --samples")
+    options = EvaluateOptions(input, tuple(light_ids), at, observers, samples_file, output_format, output,
+                              common_options(max_bytes, input_format, strict, quiet))
+    need_input_format([options.input], options.common)
+    run_evaluate(options)
+    return 0
+
+
+def run_evaluate(options: EvaluateOptions) -> None:
+    from sedris_light.evaluate import SAMPLE_WRITERS, SampleSet, evaluate_set, read_samples
+    (loaded,) = read_transmittals([options.input], options.common)
+    lights = select_lights(loaded.lights, options.light_ids, loaded.path)
+    if options.at:
+        samples = SampleSet.from_option("--at", options.at)
+    elif options.observers:
+        samples = SampleSet.from_option("--observer", options.observers)
+    else:
+        samples = read_samples(options.samples_file, options.common.max_bytes)
+    samples.check()
+    if samples.kind == "positions":
+        firstrun.announce_kernel(len(samples))
+    results = ((light.source_id, evaluate_set(light, samples)) for light in lights)
+    write_pieces(SAMPLE_WRITERS[options.output_format](results), options.output)
+
+
+def select_lights(lights, ids, path):
+    """The lights named by ``ids`` (all when none is named), in the order named."""
+    from sedris_light.errors import SedrisLightError
+    if not ids:
+        if not lights:
+            raise SedrisLightError(f"{path}: no lights (no Point has Light_Rendering_Properties)", path=path)
+        return lights
+    by_id = {}
+    for light in lights:
+        by_id.setdefault(light.source_id, light)
+    missing = [i for i in ids if i not in by_id]
+    if missing:
+        known = ", ".join(sorted(by_id)[:10])
+        raise SedrisLightError(f"{path}: no light with id {', '.join(map(repr, missing))} (lights: {known}"
+                               f"{', …' if len(by_id) > 10 else ''})", path=path)
+    return [by_id[i] for i in ids]

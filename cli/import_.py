@@ -1,0 +1,78 @@
+"""``sedris-light import``: the lights of a stage that convert wrote, back as a transmittal."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import click
+
+from .common import note, plural, show_warnings, to_stdout, write_data
+from .options import INPUT_FORMATS, InputOptions, quiet_option, strict_option
+
+STDOUT_NAME = "<stdout>"
+
+
+@dataclass(frozen=True)
+class ImportOptions:
+    stage: str
+    output: str | None                 # None or "-": stdout
+    output_format: str                 # json or xml
+    common: InputOptions
+
+
+@click.command(name="import")
+@click.argument("stage")
+@click.option("-o", "--output", default=None, metavar="OUT.json|OUT.xml|-",
+              help="The transmittal to write (atomically), its suffix picking the encoding; stdout when left out "
+                   "or '-'.")
+@click.option("--format", "output_format", type=click.Choice(INPUT_FORMATS), default=None,
+              help="The encoding: by default the output's suffix, and json on stdout.")
+@strict_option
+@quiet_option
+def import_(stage, output, output_format, strict, quiet):
+    """Read the lights of a stage (.usda or .usdc) that convert wrote back into a transmittal.
+
+    The transmittal is checked as validate would check it; its warnings are printed to stderr, located in the
+    written file.
+    """
+    options = ImportOptions(stage, output, _encoding(output, output_format),
+                            InputOptions(strict=strict, quiet=quiet))
+    run_import(options)
+    return 0
+
+
+def _encoding(output: str | None, given: str | None) -> str:
+    if to_stdout(output):
+        return given or "json"
+    suffix = Path(output).suffix.lower().lstrip(".")
+    if suffix not in INPUT_FORMATS:
+        from sedris_light.errors import OutputError
+        raise OutputError(f"cannot write {output}: the output must end in .json or .xml", path=output)
+    if given is not None and given != suffix:
+        raise click.UsageError(f"--format {given} and the output's suffix .{suffix} disagree")
+    return suffix
+
+
+def run_import(options: ImportOptions) -> None:
+    from sedris_light import formats
+    from sedris_light.api import check_bytes
+    from sedris_light.atomic import check_target
+    from sedris_light.errors import InvalidTransmittal, SedrisLightError
+    from sedris_light.usd import read_stage
+
+    if not Path(options.stage).is_file():
+        raise SedrisLightError(f"no such file: {options.stage}", path=options.stage)
+    if not to_stdout(options.output):
+        check_target(options.output)
+    data = formats.by_name(options.output_format).write(read_stage(options.stage))
+    name = STDOUT_NAME if to_stdout(options.output) else options.output
+    loaded = check_bytes(data, name, options.output_format)
+    show_warnings(name, loaded.issues, options.common)
+    if not loaded.ok:
+        raise InvalidTransmittal(name, loaded.issues)
+    from .common import check_strict
+    check_strict([loaded], options.common)
+    write_data(data, options.output)
+    if not to_stdout(options.output):
+        count = len(loaded.lights)
+        note(f"wrote {count} {plural(count, 'light')} to {options.output}", options.common)
