@@ -151,7 +151,10 @@ class Progress:
         self.close()
         self.phase, self.done = phase, 0
         if self.enabled and total >= self.threshold:
-            self.bar = click.progressbar(length=total, label=phase, file=sys.stderr)
+            # redrawn every ~0.5 % rather than at every step: a stage of 100,000 lights would otherwise print
+            # 100,000 lines' worth of redraws to the terminal
+            self.bar = click.progressbar(length=total, label=phase, file=sys.stderr,
+                                         update_min_steps=max(1, total // 200))
             self.bar.__enter__()
 
     def step(self, *_ignored) -> None:

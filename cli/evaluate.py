@@ -39,10 +39,15 @@ def _checked(option: str):
 
 
 @click.command(epilog="""\b
-Plane angles: in the light's frame (x along its horizontal axis, y along its
-vertical axis, z along its direction), an observer at offset (x, y, z) from the
-light sees it at h = atan2(x, z) and v = atan2(y, z), each within [-pi, pi].
-The lobe is |h| < horizontal_width/2 and |v| < vertical_width/2.
+Plane angles (h, v) say where an observer is as the light sees it. In the light's
+frame, z runs along light_direction (f), x along f x vertical_axis (r, the
+horizontal axis) and y along r x f (u, the vertical axis made square to f). An
+observer at offset (x, y, z) from the light is at
+    h = atan2(x, z)    v = atan2(y, z)
+each within [-pi, pi]; the lobe is |h| < horizontal_width/2 and
+|v| < vertical_width/2. For example, an observer 10 m along the axis and 1 m to
+its right (x = 1, y = 0, z = 10) is at h = atan2(1, 10) = 0.0997 rad = 5.71deg,
+v = 0: --at 0.0997,0 or --at 5.71deg,0.
 
 \b
 Examples:
