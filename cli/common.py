@@ -116,9 +116,13 @@ def write_pieces(pieces: Iterable[str], output: str | None) -> None:
 def write_data(data: bytes, output: str | None) -> None:
     """Bytes to stdout (``output`` None or ``-``) or to a file, atomically."""
     if to_stdout(output):
+        binary = getattr(sys.stdout, "buffer", None)
+        if binary is None:  # a text-only stand-in (a caller's io.StringIO)
+            sys.stdout.write(data.decode("utf-8"))
+            return
         sys.stdout.flush()
-        sys.stdout.buffer.write(data)
-        sys.stdout.buffer.flush()
+        binary.write(data)
+        binary.flush()
         return
     from sedris_light.atomic import write_bytes
     write_bytes(output, data)

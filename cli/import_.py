@@ -57,11 +57,14 @@ def run_import(options: ImportOptions) -> None:
     from sedris_light import formats
     from sedris_light.api import check_bytes
     from sedris_light.atomic import check_target
-    from sedris_light.errors import InvalidTransmittal, SedrisLightError
+    from sedris_light.errors import InvalidTransmittal
     from sedris_light.usd import read_stage
 
     if not Path(options.stage).is_file():
-        raise SedrisLightError(f"no such file: {options.stage}", path=options.stage)
+        from sedris_light.issues import make_issue
+        code, what = ("file-unreadable", f"{options.stage} is a folder, not a file") if Path(options.stage).is_dir() \
+            else ("file-not-found", f"no such file: {options.stage}")
+        raise InvalidTransmittal(options.stage, [make_issue(code, what, "")])
     if not to_stdout(options.output):
         check_target(options.output)
     data = formats.by_name(options.output_format).write(read_stage(options.stage))

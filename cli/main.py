@@ -46,6 +46,7 @@ from .plot import plot  # noqa: E402
 from .schema import schema  # noqa: E402
 from .validate import validate  # noqa: E402
 
+_NO_ARGS_IS_HELP = getattr(click.exceptions, "NoArgsIsHelpError", ())
 CONTEXT = {"help_option_names": ["-h", "--help"], "max_content_width": 100}
 COMMANDS = (validate, evaluate, convert, import_, plot, schema)
 
@@ -96,6 +97,9 @@ def run(argv: list[str] | None = None) -> int:
         return _interrupted(exc.__cause__)
     except KeyboardInterrupt as exc:
         return _interrupted(exc)
+    except _NO_ARGS_IS_HELP as exc:  # the bare program name (click >= 8.2): the help, as click shows it
+        exc.show()
+        return exc.exit_code
     except click.UsageError as exc:  # one line, in the product's words, and where to read more
         command = exc.ctx.command_path if exc.ctx is not None else "sedris-light"
         click.echo(f"error: {exc.format_message()} (see '{command} --help')", err=True)

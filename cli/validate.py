@@ -18,6 +18,8 @@ from .options import (STDIO, AsciiFloat, AsciiInt, InputOptions, input_format_op
 #: The schemes of a Dask scheduler's address (host:port alone means tcp://).
 SCHEDULER_SCHEMES = ("tcp", "tls", "ws", "wss")
 DEFAULT_CONNECT_TIMEOUT = 10.0
+# distributed's in-process address: inproc://HOST/PID/N
+_INPROC = re.compile(r"inproc://[^/\s]+/[0-9]+/[0-9]+")
 
 
 @dataclass(frozen=True)
@@ -36,6 +38,8 @@ def scheduler_address(ctx, param, value: str | None) -> str | None:
     """A Dask scheduler's address, ``[SCHEME://]HOST:PORT``, checked before any connection is tried."""
     if value is None:
         return None
+    if _INPROC.fullmatch(value):  # a cluster inside this very process (a library caller's, or a test's)
+        return value
     scheme, sep, rest = value.partition("://")
     if not sep:
         scheme, rest = "tcp", value

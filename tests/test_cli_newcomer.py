@@ -384,12 +384,13 @@ def test_evaluate_help_explains_plane_angles(cli):
 
 def test_samples_obey_max_bytes(cli, tmp_path):
     csv = tmp_path / "hv.csv"
-    csv.write_text("h,v\n" + "0,0\n" * 100)
+    csv.write_text("h,v\n" + "0,0\n" * 1000)                 # 4 kB: over a limit the transmittal is within
+    limit = str(EX1.stat().st_size + 100)
     assert cli("evaluate", EX1, "--samples", csv)[0] == 0
-    code, _, err = cli("evaluate", EX1, "--samples", csv, "--max-bytes", "100")
-    assert code == 1 and "over the limit of 100 bytes" in err
-    code, _, err = cli("convert", EX1, "-o", tmp_path / "x.usda", "--samples", csv, "--max-bytes", "100")
-    assert code == 1 and "over the limit" in err and not (tmp_path / "x.usda").exists()
+    code, _, err = cli("evaluate", EX1, "--samples", csv, "--max-bytes", limit)
+    assert code == 1 and f"{csv} is {csv.stat().st_size} bytes, over the limit of {limit} bytes" in err
+    code, _, err = cli("convert", EX1, "-o", tmp_path / "x.usda", "--samples", csv, "--max-bytes", limit)
+    assert code == 1 and f"{csv} is" in err and not (tmp_path / "x.usda").exists()
 
 
 @pytest.mark.skipif(not Path("/dev/zero").exists(), reason="needs /dev/zero")
