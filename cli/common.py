@@ -21,30 +21,38 @@ class StrictWarnings(SedrisLightError):
     """--strict and at least one warning: the command stops before writing anything."""
 
 
-def read_transmittal(path: str, options: InputOptions):
-    """One input as a usable :class:`~sedris_light.api.Loaded`; its warnings are printed to stderr (unless
-    --quiet), each in validate's words; its errors raise InvalidTransmittal (printed by the caller)."""
+def check_input(path: str, options: InputOptions):
+    """One input (a file, or ``-`` for stdin) as a :class:`~sedris_light.api.Loaded`, with every issue."""
     from sedris_light.api import check_file
-    from sedris_light.errors import InvalidTransmittal
     if path == STDIO:
         from sedris_light.streams import check_stream
-        loaded = check_stream(sys.stdin.buffer, STDIN_NAME, options.input_format, options.max_bytes)
-    else:
-        loaded = check_file(path, options.max_bytes)
-    show_warnings(loaded.path, loaded.issues, options)
-    if not loaded.ok:
-        raise InvalidTransmittal(loaded.path, loaded.issues)
-    return loaded
+        return check_stream(sys.stdin.buffer, STDIN_NAME, options.input_format, options.max_bytes)
+    return check_file(path, options.max_bytes)
 
 
-def read_transmittals(paths: Iterable[str], options: InputOptions, progress=None) -> list:
-    """Every input (see :func:`read_transmittal`); under --strict, a warning in any of them stops the command once
-    all have been read and their warnings printed."""
+def read_transmittals(paths: Iterable[str], options: InputOptions, progress: Progress | None = None) -> list:
+    """Every input as a usable :class:`~sedris_light.api.Loaded`.
+
+    The warnings of the inputs read are printed to stderr (unless --quiet), each in validate's words, once reading
+    is done (so that they do not break a progress bar); the first input with errors stops the reading and raises
+    InvalidTransmittal (its errors are printed by the caller, after those warnings). Under --strict, a warning in
+    any input then stops the command, before anything is written.
+    """
+    from sedris_light.errors import InvalidTransmittal
     loaded = []
-    for path in paths:
-        loaded.append(read_transmittal(path, options))
+    try:
+        for path in paths:
+            item = check_input(path, options)
+            loaded.append(item)
+            if not item.ok:
+                raise InvalidTransmittal(item.path, item.issues)
+            if progress is not None:
+                progress.step()
+    finally:
         if progress is not None:
-            progress()
+            progress.close()
+        for item in loaded:
+            show_warnings(item.path, item.issues, options)
     check_strict(loaded, options)
     return loaded
 

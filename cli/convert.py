@@ -77,8 +77,7 @@ def run_convert(options: ConvertOptions) -> None:
         sample_set.check()
     with Progress(enabled=on_terminal() and not options.common.quiet) as progress:
         progress.start("reading", len(options.inputs))
-        loaded = read_transmittals(options.inputs, options.common, progress=progress.step)
-        progress.close()
+        loaded = read_transmittals(options.inputs, options.common, progress)
         groups = [LightGroup(item.transmittal.name or _stem(item.path), item.transmittal.srf, item.lights)
                   for item in loaded]
         count = sum(len(group.lights) for group in groups)

@@ -144,17 +144,11 @@ def expand(inputs, exclude) -> list:
 
 
 def excluded(path: str, globs) -> bool:
-    """Whether a --exclude glob matches the file's name, its path as found, or the end of its path (``old/*``)."""
+    """Whether a --exclude glob matches the file's name, its whole path as found (``*/drafts/*``, where ``*`` also
+    crosses folders), or the end of its path, folder by folder (``drafts/*``)."""
     pure = PurePath(path)
-    return any(fnmatch.fnmatchcase(pure.name, g) or fnmatch.fnmatchcase(path, g) or fnmatch.fnmatchcase(
-        pure.as_posix(), g) or _matches_end(pure, g) for g in globs)
-
-
-def _matches_end(path: PurePath, glob: str) -> bool:
-    try:
-        return path.match(glob)
-    except ValueError:  # an empty pattern
-        return False
+    return any(fnmatch.fnmatchcase(pure.name, glob) or fnmatch.fnmatchcase(pure.as_posix(), glob)
+               or (glob and pure.match(glob)) for glob in globs)
 
 
 def _run_on_dask(command: ValidateCommand, files, advance):

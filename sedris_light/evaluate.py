@@ -1,14 +1,14 @@
-"""The library side of ``sedris-light evaluate`` (SPEC 6): samples in, what each light shows out.
+"""The library side of ``sedris-light evaluate``: samples in, what each light shows out.
 
 * :func:`parse_angle`, :func:`parse_pair`, :func:`parse_triple` read ``--at H,V`` and ``--observer X,Y,Z`` values;
   a malformed one raises a :class:`SampleSyntaxError` (also named ``AngleSyntaxError``; the CLI's exit 2: the
   command line itself is wrong). :meth:`SampleSet.from_option` gathers them, each remembered as written.
 * :func:`read_samples` reads ``--samples FILE.csv`` as it streams in, within a byte limit; a bad file raises
   :class:`SamplesFileError` naming the file and line (exit 1: a named input is wrong).
-* :func:`evaluate_light` evaluates one light (SPEC 4, :mod:`sedris_light.numerics`) into :class:`Samples`;
-  :func:`evaluate_set` does so for a :class:`SampleSet`, and names a sample with no answer as the user wrote it
+* :func:`evaluate_light` evaluates one light (:mod:`sedris_light.numerics`, docs/EVALUATION.md) into
+  :class:`Samples`; :func:`evaluate_set` does so for a :class:`SampleSet`, and names a sample with no answer as the user wrote it
   (``--at #3 (170deg,0)``, ``hv.csv line 4``).
-* :data:`SAMPLE_WRITERS` (``json``, ``csv``) write the SPEC 6 shapes piece by piece, one light (and a few thousand
+* :data:`SAMPLE_WRITERS` (``json``, ``csv``) write the output shapes piece by piece, one light (and a few thousand
   rows) at a time, so that a large result never becomes one giant string; :func:`samples_to_json` and
   :func:`samples_to_csv` join the pieces.
 
@@ -303,7 +303,7 @@ class Samples:
 
     @property
     def visible(self) -> np.ndarray:
-        """True where the sample shows a colour (SPEC 6: ``visible`` iff the colour is not none)."""
+        """True where the sample shows a colour (``visible`` iff the colour is not none)."""
         return self.source != numerics.SOURCE_NONE
 
     def colour(self, k: int) -> str:
@@ -380,7 +380,7 @@ Results = Iterable[tuple[str, Samples]]
 
 
 def iter_samples_json(results: Results) -> Iterator[str]:
-    """SPEC 6 JSON, piece by piece: ``{"lights": [{"id", "samples": [{"h", "v", "intensity", "colour", "rgb",
+    """The JSON output, piece by piece: ``{"lights": [{"id", "samples": [{"h", "v", "intensity", "colour", "rgb",
     "visible"}]}]}``, one sample a line (a large result stays readable and greppable), ending with a newline.
 
     ``results`` may be a generator: each light is evaluated only when its turn to be written comes.
@@ -406,7 +406,7 @@ CSV_COLUMNS = ("light", "h", "v", "intensity", "colour", "r", "g", "b", "visible
 
 
 def iter_samples_csv(results: Results) -> Iterator[str]:
-    """SPEC 6 CSV, piece by piece: a header row, then ``light,h,v,intensity,colour,r,g,b,visible`` per sample.
+    """The CSV output, piece by piece: a header row, then ``light,h,v,intensity,colour,r,g,b,visible`` per sample.
 
     Floats by ``repr`` (every digit); a missing value (null in JSON) is an empty cell; visible is true/false.
     """

@@ -1,4 +1,4 @@
-"""Reporters of a batch result: text for people, JSON (SPEC 6) for pipelines.
+"""Reporters of a batch result: text for people, JSON (schemas/report.schema.json) for pipelines.
 
 :data:`REPORTERS` is the registry the command line's ``--format`` takes its choices from; :func:`issue_line` is the
 one wording of an issue, used by the text report and by every command that prints its inputs' warnings.
