@@ -99,12 +99,13 @@ def run_convert(options: ConvertOptions) -> None:
 
 
 def accepts_progress(function) -> bool:
-    """Whether the USD writer takes a ``progress`` callback (it is being given one; until then, it is not passed)."""
+    """Whether the USD writer names a ``progress`` parameter (it is being given one; until then it is not passed,
+    and a ``**kwargs`` alone is no promise that it would be understood)."""
     try:
-        parameters = inspect.signature(function).parameters
+        parameter = inspect.signature(function).parameters.get("progress")
     except (TypeError, ValueError):
         return False
-    return "progress" in parameters or any(p.kind is p.VAR_KEYWORD for p in parameters.values())
+    return parameter is not None and parameter.kind in (parameter.KEYWORD_ONLY, parameter.POSITIONAL_OR_KEYWORD)
 
 
 def _stem(path: str) -> str:

@@ -581,6 +581,7 @@ def test_convert_passes_progress_only_to_a_writer_that_takes_it(monkeypatch, cli
         return real(groups, target, sources=sources, version=version, samples=samples,
                     ies_tolerance=ies_tolerance, scale_intensity_by_candela=scale_intensity_by_candela)
     assert accepts_progress(with_progress) and not accepts_progress(without_progress)
+    assert not accepts_progress(lambda groups, target, **kwargs: None)   # no promise it would understand one
     for writer in (with_progress, without_progress):
         monkeypatch.setattr(usd, "write_stage", writer)
         code, _, err = cli("convert", EX1, "-o", tmp_path / "p.usda")
