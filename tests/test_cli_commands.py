@@ -20,7 +20,7 @@ def test_evaluate_seed_example_1_json(cli):
     sample = json.loads(out)["lights"][0]["samples"][0]
     assert out.count("0.5936538461538") == 1
     assert sample == {"h": 0.177, "v": 0.0, "intensity": pytest.approx(0.9 * (0.52 - 0.177) / 0.52, abs=1e-15),
-                      "colour": "primary", "rgb": [1.0, 1.0, 1.0], "visible": True}
+                      "colour": "primary", "rgb": [1.0, 1.0, 1.0], "visible": True, "primary_weight": 1.0}
 
 
 def test_evaluate_secondary_outside_and_degrees(cli):
@@ -42,7 +42,7 @@ def test_evaluate_csv_shape(cli):
     code, out, _ = cli("evaluate", EX1, "--observer", "10,0,0", "--observer", "-10,0,0", "--format", "csv")
     lines = out.splitlines()
     assert code == 0
-    assert lines[0] == "light,h,v,intensity,colour,r,g,b,visible"
+    assert lines[0] == "light,h,v,intensity,colour,r,g,b,visible,primary_weight"
     assert lines[1].startswith("L,0.0,0.0,0.9,primary,1.0,1.0,1.0,")
     assert len(lines) == 3
 

@@ -71,7 +71,7 @@ def test_read_positions_and_angles(tmp_path):
 @pytest.mark.parametrize("text, line, message", [
     ("x,y\n1,2\n", 1, "header"), ("X,Y,Z\n", 1, "header"), ("x,y,z,w\n", 1, "header"), ("", 1, "empty"),
     ("\n\nh,v\n1,2\n\n1\n", 6, "expected 2 values"), ("x,y,z\n1,2,3\n1,2,inf\n", 3, "not a finite number"),
-    ("h,v\n10deg,0\n", 2, "not a finite number"), ("h,v\n1,1e999\n", 2, "not a finite number"),
+    ("h,v\n10 deg,0\n", 2, "not a finite number"), ("h,v\n1,1e999\n", 2, "not a finite number"),
     ("h,v\n1,2,\n", 2, "expected 2 values"), ("h,v\n1;2\n", 2, "expected 2 values"),
 ])
 def test_read_samples_errors_name_the_file_and_line(tmp_path, text, line, message):
@@ -146,14 +146,15 @@ def test_json_shape():
     doc = json.loads(text)
     assert [light["id"] for light in doc["lights"]] == ["L", "omni", "none"]
     first = doc["lights"][0]["samples"]
-    assert list(first[0]) == ["h", "v", "intensity", "colour", "rgb", "visible"]
+    assert list(first[0]) == ["h", "v", "intensity", "colour", "rgb", "visible", "primary_weight"]
     assert first[0] == {"h": 0.177, "v": 0.0, "intensity": 0.9 * (1 - 0.177 / 0.52), "colour": "primary",
-                        "rgb": [1.0, 1.0, 1.0], "visible": True}
+                        "rgb": [1.0, 1.0, 1.0], "visible": True, "primary_weight": 1.0}
     assert first[1] == {"h": 0.6195, "v": 0.0, "intensity": 1.0, "colour": "secondary", "rgb": [1.0, 0.0, 0.0],
-                        "visible": True}
+                        "visible": True, "primary_weight": 0.0}
     omni = doc["lights"][1]["samples"]
     assert omni[0]["h"] is None and omni[0]["v"] is None and omni[0]["intensity"] == 0.5
-    assert omni[1] == {"h": None, "v": None, "intensity": 0.0, "colour": "none", "rgb": None, "visible": False}
+    assert omni[1] == {"h": None, "v": None, "intensity": 0.0, "colour": "none", "rgb": None, "visible": False,
+                       "primary_weight": None}
     assert doc["lights"][2]["samples"] == []
     assert "0.59365384615384" in text and text.endswith("\n")
     assert json.loads(ev.samples_to_json([])) == {"lights": []}
@@ -162,12 +163,13 @@ def test_json_shape():
 def test_csv_shape():
     text = ev.samples_to_csv(_results())
     rows = list(csv.reader(io.StringIO(text)))
-    assert rows[0] == ["light", "h", "v", "intensity", "colour", "r", "g", "b", "visible"]
-    assert rows[1] == ["L", "0.177", "0.0", repr(0.9 * (1 - 0.177 / 0.52)), "primary", "1.0", "1.0", "1.0", "true"]
+    assert rows[0] == ["light", "h", "v", "intensity", "colour", "r", "g", "b", "visible", "primary_weight"]
+    assert rows[1] == ["L", "0.177", "0.0", repr(0.9 * (1 - 0.177 / 0.52)), "primary", "1.0", "1.0", "1.0", "true",
+                       "1.0"]
     assert rows[1][3].startswith("0.59365384615384")
-    assert rows[2] == ["L", "0.6195", "0.0", "1.0", "secondary", "1.0", "0.0", "0.0", "true"]
-    assert rows[3] == ["omni", "", "", "0.5", "primary", "1.0", "1.0", "1.0", "true"]
-    assert rows[4] == ["omni", "", "", "0.0", "none", "", "", "", "false"]
+    assert rows[2] == ["L", "0.6195", "0.0", "1.0", "secondary", "1.0", "0.0", "0.0", "true", "0.0"]
+    assert rows[3] == ["omni", "", "", "0.5", "primary", "1.0", "1.0", "1.0", "true", "1.0"]
+    assert rows[4] == ["omni", "", "", "0.0", "none", "", "", "", "false", ""]
     assert len(rows) == 5
 
 
