@@ -98,7 +98,11 @@ def evaluate_light(light: Light, *, positions=None, angles=None, t: float | None
     rule = rule_for(light.directional_class)
     if positions is not None:
         points = _as_matrix(positions, 3, "observer positions")
-        h, v = numerics.plane_angles(light, points)
+        if light.directional_class == "Infinite_Light":
+            # It lights every point alike and has no position to stand at (the Location is its vector's).
+            h, v = np.full(len(points), np.nan), np.full(len(points), np.nan)
+        else:
+            h, v = numerics.plane_angles(light, points)
         xs, ys, zs = (np.ascontiguousarray(points[:, i]) for i in range(3))
         if len(points) >= COMPILED_MIN_SAMPLES:
             intensity, source, weight = rule.observers_fast(light, xs, ys, zs)
