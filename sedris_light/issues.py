@@ -73,6 +73,10 @@ CODES: dict[str, Code] = _codes(
     ("lobe-ill-conditioned", "warning", "lobe", "LIGHT_DIRECTION and VERTICAL_AXIS are within 1e-3 rad of parallel: the lobe's roll is ill-conditioned and the accuracy bound does not apply."),
     ("lobe-width-zero", "warning", "lobe", "A lobe width of 0: DRM 4.1 reads it as an empty lobe (DRM 4.0 and earlier read it as unbounded)."),
     ("lrp-multiple-directional", "error", "lobe", "More than one directional behaviour in one Light_Rendering_Properties."),
+    # -- light sources
+    ("attenuation-zero", "error", "source", "A Positional_Light or Spot_Light whose constant_, linear_ and quadratic_attenuation_factor are all 0: its attenuation 1/(a + b·d + c·d²) divides by zero."),
+    ("vector-type", "error", "source", "A Reference_Vector of the wrong vector_type where the class needs one type (an Infinite_Light's SE_REFVEC_LIGHT_DIRECTION, a Moving_Light_Behaviour's SE_REFVEC_MOVEMENT_DIRECTION)."),
+    ("vector-location-missing", "error", "source", "A Reference_Vector without the Location_3D the DRM requires (an Infinite_Light's or a Moving_Light_Behaviour's: <<Required Reference Vector Location>>)."),
     # -- colours
     ("colour-mapping-empty", "error", "colour", "A colour_mapping set is empty."),
     ("colour-mapping-combined", "error", "colour", "Primary_ or Secondary_Light_Rendering_Behaviour combined with another member."),
