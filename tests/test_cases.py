@@ -60,8 +60,8 @@ def test_committed_cases_are_current():
 def test_samples_are_valid(sample):
     loaded = check_file(sample)
     assert loaded.ok, [str(i) for i in loaded.issues]
-    if not sample.name.startswith("aggregate"):
-        assert loaded.issues == [], [str(i) for i in loaded.issues]
+    # The only issue a sample may have: a DRM container it holds lights in (a warning, by design).
+    assert [i for i in loaded.issues if i.code != "class-not-modelled"] == [], [str(i) for i in loaded.issues]
     assert loaded.lights, "every sample has lights"
 
 

@@ -703,7 +703,7 @@ def test_samples_pass_the_validator(path):
     api = pytest.importorskip("sedris_light.api")
     loaded = api.check_file(path)
     issues = [(i.code, i.severity, i.pointer) for i in loaded.issues]
-    if path.stem == "aggregate-example":
+    if path.stem in ("aggregate-example", "light-sources"):   # lights inside DRM containers
         assert loaded.ok, issues
         assert {code for code, _, _ in issues} == {"class-not-modelled"}, issues
     else:
