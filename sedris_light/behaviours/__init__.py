@@ -1,0 +1,1 @@
+"""Directional light behaviours beyond the pyramid: one module per DRM class (cone, blend)."""
