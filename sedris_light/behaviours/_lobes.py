@@ -414,12 +414,14 @@ def cone_decide(p, x, y, z):
     """(intensity, source, primary weight) of a cone sample that is not hidden, from its frame components."""
     a, b = p[P_A], p[P_B]
     s = _norm(x, y)
-    # theta / s and hypot(x/a, y/b) each keep their relative precision however small s is (atan2 and hypot are
-    # accurate to an ulp or so of their result), so the product needs no special form near the axis. With s = 0
-    # the direction is undefined: on the axis (theta = 0) rho is 0; straight behind, the smallest limit
-    # theta / max(a, b), which is above 1 for every valid width.
+    # rho = hypot(theta cos(phi) / a, theta sin(phi) / b) with (cos(phi), sin(phi)) = (x, y) / s: theta and the
+    # direction each keep their relative precision however small s is (atan2 and hypot are accurate to an ulp or
+    # so of their result), so rho needs no special form near the axis; and on the lobe's two planes of symmetry
+    # (y = 0 or x = 0) it is theta / a or theta / b correctly rounded. With s = 0 the direction is undefined: on
+    # the axis (theta = 0) rho is 0; straight behind, the smallest limit theta / max(a, b), which is above 1 for
+    # every valid width.
     theta = _angle(s, z)
-    rho = theta * _norm(x / a, y / b) / s if s > 0.0 else theta / p[C_MAX_HALF]
+    rho = _norm(theta * (x / s) / a, theta * (y / s) / b) if s > 0.0 else theta / p[C_MAX_HALF]
     if not rho < 1.0:
         return p[C_OUT_VALUE], np.uint8(p[C_OUT_CODE]), p[C_OUT_WEIGHT]
     upper = True
@@ -441,8 +443,7 @@ def cone_decide(p, x, y, z):
         full, code, weight = p[C_FULL_LOWER], np.uint8(p[C_CODE_LOWER]), p[C_WEIGHT_LOWER]
     if p[C_USE_FULL] != 0.0:
         return full, code, weight
-    minimum = p[C_MIN]
-    return minimum + (1.0 - rho) * (full - minimum), code, weight
+    return full - rho * (full - p[C_MIN]), code, weight      # min + (1 - rho)(full - min), exact on the axis
 
 
 @_kernel
@@ -492,7 +493,9 @@ def blend_decide(p, x, y, z):
         if not (abs(h) < a and abs(v) < b):
             return 0.0, np.uint8(SOURCE_NONE), NAN
         w = blend_weight_rule(v, upper, lower)
-    value = w * p[B_FULL_P] + (1.0 - w) * p[B_FULL_S]
+    # w I_P + (1 - w) I_S, in a form exact at w = 1, at w = 0 and for equal intensities.
+    full_p, full_s = p[B_FULL_P], p[B_FULL_S]
+    value = full_p if w == 1.0 else full_s + w * (full_p - full_s)
     if w == 1.0:
         code = np.uint8(SOURCE_PRIMARY)
     elif w == 0.0:

@@ -54,7 +54,9 @@ def _rules(light: Light, h, v):
     primary, secondary = _colours(light)
     inside = (np.abs(h) < a) & (np.abs(v) < b)
     w = _weights(light, v)
-    value = w * primary.full_intensity + (1.0 - w) * secondary.full_intensity
+    # w I_P + (1 - w) I_S, in a form exact at w = 1, at w = 0 and for equal intensities.
+    full_p, full_s = primary.full_intensity, secondary.full_intensity
+    value = np.where(w == 1.0, full_p, full_s + w * (full_p - full_s))
     lower_code, blend_code = _codes(light)
     code = np.where(w == 1.0, lb.SOURCE_PRIMARY, np.where(w == 0.0, lower_code, blend_code))
     intensity = np.where(inside, value, 0.0)
@@ -145,17 +147,19 @@ def observers_fast(light: Light, xs, ys=None, zs=None, *, chunk: int = lb.DEFAUL
 def blend_rgb(light: Light, w, intensity) -> np.ndarray:
     """The RGB (n x 3) to show with ``intensity`` for primary weights ``w``: the colour that, times the intensity,
     gives w I_P c_P + (1 - w) I_S c_S; where the intensity is 0, w c_P + (1 - w) c_S. NaN rows where w is NaN
-    (nothing seen). Exactly c_P where w = 1 and c_S where w = 0."""
+    (nothing seen).
+
+    Written as c_S + alpha (c_P - c_S) with alpha = w I_P / intensity (w where the intensity is 0), so that it is
+    exactly c_P where w = 1, c_S where w = 0, and the primary's colour for a light without a secondary.
+    """
     w = np.asarray(w, dtype=np.float64)
     intensity = np.asarray(intensity, dtype=np.float64)
     primary, secondary = _colours(light)
     c_p = np.asarray(primary.rgb, dtype=np.float64)
     c_s = np.asarray(secondary.rgb, dtype=np.float64)
-    wp = (w * primary.full_intensity)[:, None]
-    ws = ((1.0 - w) * secondary.full_intensity)[:, None]
     with np.errstate(divide="ignore", invalid="ignore"):
-        rgb = (wp * c_p + ws * c_s) / intensity[:, None]
-    dark = (intensity == 0)[:, None]
-    rgb = np.where(dark, w[:, None] * c_p + (1.0 - w)[:, None] * c_s, rgb)
-    rgb = np.where((w == 1.0)[:, None], c_p, np.where((w == 0.0)[:, None], c_s, rgb))
+        alpha = np.where(intensity == 0, w, w * primary.full_intensity / intensity)
+    alpha = np.where(w == 1.0, 1.0, np.where(w == 0.0, 0.0, np.clip(alpha, 0.0, 1.0)))
+    rgb = c_s + alpha[:, None] * (c_p - c_s)
+    rgb = np.where((alpha == 1.0)[:, None], c_p, rgb)
     return np.where(np.isnan(w)[:, None], np.nan, rgb)

@@ -7,7 +7,8 @@ circular cone: the DRM's formula), 0 on the axis; a sample is inside iff rho < 1
 lobe empty. Straight behind the apex (s = 0, z < 0) the direction of (x, y) is undefined; rho there is its
 smallest limit, pi / max(a, b), above 1 for every valid width: outside.
 
-* Inside: ``full`` if use_full_intensity, else min + (1 - rho) (full - min). With has_plane, the plane through the
+* Inside: ``full`` if use_full_intensity, else min + (1 - rho) (full - min) (evaluated as full - rho (full - min),
+  which is exactly ``full`` on the axis). With has_plane, the plane through the
   apex and r, tilted by plane_angular_offset o from f towards u, splits the lobe: v = atan2(y, z) >= o is the upper
   section (the primary colour), below it the lower section (the secondary colour when there is one, else the
   primary), ``full`` being that colour's full intensity.
@@ -43,24 +44,31 @@ def _sections(light: Light):
     return upper, upper
 
 
-def _rules(light: Light, x, y, z, v):
-    """Inside / outside and the sections from the direction (x, y, z) and the plane angle v (no hiding)."""
+def _rules(light: Light, x, y, z, v, theta=None):
+    """Inside / outside and the sections from the direction (x, y, z) and the plane angle v (no hiding).
+
+    ``theta``: the angle from the light direction where known better than atan2(hypot(x, y), z).
+    """
     a = light.lobe.horizontal_width / 2
     b = light.lobe.vertical_width / 2
     (full_up, code_up, weight_up), (full_low, code_low, weight_low) = _sections(light)
     out_value, out_code, out_weight = lb.outside_of(light)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         s = np.hypot(x, y)
-        theta = np.arctan2(s, z)
-        rho = np.where(s > 0, theta * np.hypot(x / a, y / b) / np.where(s > 0, s, 1.0), theta / max(a, b))
+        if theta is None:
+            theta = np.arctan2(s, z)
+        on_axis = s == 0
+        s = np.where(on_axis, 1.0, s)
+        rho = np.where(on_axis, theta / max(a, b), np.hypot(theta * (x / s) / a, theta * (y / s) / b))
     inside = rho < 1 if min(a, b) > 0 else np.zeros(x.shape, bool)
     upper = v >= light.plane_angular_offset if light.has_plane else np.ones(x.shape, bool)
     full = np.where(upper, full_up, full_low)
     if light.use_full_intensity:
         value = full
     else:
-        minimum = light.minimum_colour_intensity
-        value = minimum + (1.0 - rho) * (full - minimum)
+        # min + (1 - rho)(full - min), in a form exact on the axis (an infinite rho outside is masked below).
+        with np.errstate(invalid="ignore"):
+            value = full - rho * (full - light.minimum_colour_intensity)
     intensity = np.where(inside, value, out_value)
     source = np.where(inside, np.where(upper, code_up, code_low), out_code).astype(np.uint8)
     weight = np.where(inside, np.where(upper, weight_up, weight_low), out_weight)
@@ -79,7 +87,10 @@ def from_angles(light: Light, h, v) -> tuple[np.ndarray, np.ndarray, np.ndarray]
     h = np.asarray(h, dtype=np.float64)
     v = np.asarray(v, dtype=np.float64)
     x, y, z = lb.direction_from_angles(h, v, behind)
-    intensity, source, weight = _rules(light, x, y, z, v)
+    # On the lobe's planes of symmetry the angle from the light direction is the other plane angle itself.
+    with np.errstate(invalid="ignore"):
+        theta = np.where(v == 0, np.abs(h), np.where(h == 0, np.abs(v), np.arctan2(np.hypot(x, y), z)))
+    intensity, source, weight = _rules(light, x, y, z, v, theta)
     if light.invisible_behind:
         intensity[behind] = 0.0
         source[behind] = lb.SOURCE_NONE
