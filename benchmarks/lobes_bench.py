@@ -10,8 +10,8 @@ Blend_Directional_Light (the DRM's approach-slope planes U = 0.027, L = -0.044 r
 * eval_cone_stream_ratio, eval_blend_stream_ratio: the fused kernels' rate over the baseline's (bar >= 0.35).
 * eval_cone_numpy_stream_ratio, eval_blend_numpy_stream_ratio: the plain-numpy references on the same arrays.
 * eval_cone_max_abs_error, eval_blend_max_abs_error (with --accuracy): the worst error of the kernels against the
-  50-digit reference in tests/mp_reference_lobes.py over random, near-axis, near-edge and geocentric samples,
-  leaving out 1e-12 rad about a jump as the accuracy rule does.
+  50-digit reference in tests/mp_reference_lobes.py over random, near-axis, near-edge, near-plane and geocentric
+  samples, leaving out 1e-12 rad about a jump as the accuracy rule does.
 
 :func:`figures` returns the same as a dict for a caller in-process; :func:`command` the child command line
 benchmarks/run.py would run for a quick or a full pass.
@@ -32,7 +32,6 @@ sys.path[:0] = [ROOT, os.path.join(ROOT, "tests"), HERE]
 from eval_bench import POSITION, Streaming, best_alternating, bench_light, observers_all_around  # noqa: E402
 from sedris_light import numerics  # noqa: E402
 from sedris_light.behaviours import blend, cone  # noqa: E402
-from sedris_light.lights import LightColour  # noqa: E402
 
 
 def cone_light(**overrides):
@@ -49,19 +48,30 @@ def blend_light(**overrides):
 
 
 def accuracy_sets(rng, light, count):
-    """(light, observers): random directions, near the axis, near the lobe's edge, geocentric with 1 m offsets."""
+    """(light, observers): random directions, near the axis, near the lobe's edge, near a plane that splits the
+    lobe, and geocentric with 1 m offsets."""
     import dataclasses
-    k = max(1, count // 4)
+    k = max(1, count // 5)
     r, u, f = numerics.light_frame(light.lobe.light_direction, light.lobe.vertical_axis)
     a, b = light.lobe.horizontal_width / 2, light.lobe.vertical_width / 2
     x, y, z = observers_all_around(k, rng)
     sets = [(light, np.column_stack([x, y, z]))]
     offsets = rng.standard_normal((k, 2)) * 10.0 ** rng.uniform(-12, -1, (k, 1))
     sets.append((light, np.array(POSITION) + 50.0 * (f + offsets[:, :1] * r + offsets[:, 1:] * u)))
-    phi = rng.uniform(0, 2 * math.pi, k)
-    theta = (1 + rng.uniform(-1e-9, 1e-9, k)) / np.hypot(np.cos(phi) / a, np.sin(phi) / b)
-    sets.append((light, np.array(POSITION) + 20.0 * (np.cos(theta)[:, None] * f + np.sin(theta)[:, None]
-                                                     * (np.cos(phi)[:, None] * r + np.sin(phi)[:, None] * u))))
+    near = 1 + rng.choice([-1, 1], k) * 10.0 ** rng.uniform(-11, -3, k)
+    if light.directional_class == "Cone_Directional_Light":
+        phi = rng.uniform(0, 2 * math.pi, k)
+        theta = near / np.hypot(np.cos(phi) / a, np.sin(phi) / b)
+        edge = np.cos(theta)[:, None] * f + np.sin(theta)[:, None] * (np.cos(phi)[:, None] * r
+                                                                      + np.sin(phi)[:, None] * u)
+        planes = np.full(k, light.plane_angular_offset)
+    else:
+        edge = f + np.tan(near * a)[:, None] * r + rng.uniform(-1, 1, (k, 1)) * math.tan(b) * u
+        planes = rng.choice([light.upper_plane_angular_offset, light.lower_plane_angular_offset], k)
+    sets.append((light, np.array(POSITION) + 20.0 * edge))
+    v = planes + rng.choice([-1, 1], k) * 10.0 ** rng.uniform(-11, -3, k)
+    across = rng.uniform(-0.3, 0.3, (k, 1))
+    sets.append((light, np.array(POSITION) + 30.0 * (across * r + np.sin(v)[:, None] * u + np.cos(v)[:, None] * f)))
     geo = dataclasses.replace(light, position=(4.2e6, 1.1e6, 4.7e6))
     spread = rng.uniform(-0.3, 0.3, (k, 2))
     sets.append((geo, np.array(geo.position) + rng.uniform(0.5, 1.5, (k, 1))
