@@ -27,7 +27,7 @@ PROPERTY = settings(max_examples=3000 if os.environ.get("SEDRIS_LONG_PROPERTIES"
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 TOL = 1e-12
 HALF_PI = math.pi / 2
-WHITE, RED, GREEN = (1.0, 1.0, 1.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)
+WHITE, RED = (1.0, 1.0, 1.0), (1.0, 0.0, 0.0)
 NONE, PRIMARY, SECONDARY, BLEND = nm.SOURCE_NONE, nm.SOURCE_PRIMARY, nm.SOURCE_SECONDARY, nm.SOURCE_BLEND
 
 

@@ -3,10 +3,13 @@
 The kernels follow the pyramid's two-pass plan (see :mod:`sedris_light.numerics`): pass 1 runs over a block of
 samples branch-free (so that it vectorises) and settles every sample that is hidden, or outside the lobe by a
 comparison of tangents; the few that may be inside are marked pending. Pass 2 revisits the pending samples while
-the block is still in cache and decides them with the literal rules (atan2 of the frame components), so pass 1 is
-only a filter: it must keep every sample that pass 2 could find inside, which is why its tangents are widened by
-a margin of about 1e-12 of the angle (far more than the rounding of atan2 or tan, far less than makes a difference
-to the speed).
+the block is still in cache and decides them by the rules themselves: an arctangent of the frame components, or,
+where a comparison of tangents settles a rule by far more than rounding (a plane, the blend's pyramid), that
+comparison. So pass 1 is only a filter: it must keep every sample that pass 2 could find inside, which is why its
+tangents are widened by a margin of about 1e-12 of the angle (far more than the rounding of atan2 or tan, far less
+than makes a difference to the speed). What pass 2 costs is its libm calls (atan, atan2 and hypot take 20 to 40 ns
+each, the time to stream about ten samples), so it avoids them where it can, and the cone's filter is an ellipse
+rather than the box around its larger half-width, which lets through twice as many samples for a 40 x 20 lobe.
 
 Every kernel of both classes lives in this one file on purpose: numba's on-disk cache checks only the file of the
 function it compiled, so a kernel calling a compiled function from another file would keep running that
@@ -131,7 +134,8 @@ P_CLASS = 26
  C_WEIGHT_LOWER, C_HAS_PLANE, C_OFFSET, C_TAN_OFFSET, C_OUT_VALUE, C_OUT_CODE, C_OUT_WEIGHT, C_ELLIPSE, C_INV_A,
  C_INV_B, C_ELLIPSE_SQ, C_END) = range(P_CLASS, P_CLASS + 21)
 (B_MODE_H, B_FRONT_H, B_BEHIND_H, B_MODE_V, B_FRONT_V, B_BEHIND_V, B_POLES, B_UPPER, B_LOWER, B_FULL_P, B_FULL_S,
- B_CODE_LOWER, B_CODE_BLEND, B_TANGENTS, B_TAN_A, B_TAN_B, B_TAN_UPPER, B_TAN_LOWER, B_END) = range(P_CLASS, P_CLASS + 19)
+ B_CODE_LOWER, B_CODE_BLEND, B_TANGENTS, B_TAN_A, B_TAN_B, B_TAN_UPPER, B_TAN_LOWER,
+ B_END) = range(P_CLASS, P_CLASS + 19)
 
 
 def rounded_components(light: Light, xs, ys, zs):
