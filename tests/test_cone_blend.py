@@ -254,18 +254,22 @@ def test_cone_straight_behind_is_outside_and_its_neighbourhood_exact():
         light = make_light(widths=widths, minimum=0.0, secondary=0.4)
         assert list(both_paths(light, [[-1.0, 0.0, 0.0]])[1]) == [SECONDARY]
         assert list(cone.from_angles(light, [math.pi, -math.pi], [math.pi, math.pi])[1]) == [SECONDARY] * 2
-    # 1e-10 rad beside it, an elliptical cone of half-widths fl(pi) and 3 is inside only near the long axis:
-    # the rounded components have lost that direction, the double-double ones have not.
-    light = make_light(widths=(2 * math.pi, 6.0), minimum=0.2, direction=(0.6, -0.48, 0.64),
+    # Just beside it, an elliptical cone of half-widths fl(pi) and 3.1 is inside in a sliver about its long axis
+    # (|sin(phi)| below about sqrt(delta / (pi k)), k = ((a/b)^2 - 1)/2, delta the angle from straight behind),
+    # where rho depends on the direction of (x, y), which the rounded components have lost: the double-double
+    # ones have not. The edge is continuous (min, primary, on both sides), so nothing is exempt.
+    light = make_light(widths=(2 * math.pi, 6.2), minimum=0.2, direction=(0.6, -0.48, 0.64),
                        vertical=(0.0, 0.28, 0.96), position=(3.0, -7.0, 11.0))
     r, u, f = nm.light_frame(light.lobe.light_direction, light.lobe.vertical_axis)
+    k = ((math.pi / 3.1) ** 2 - 1) / 2
     observers = []
-    for off in (1e-10, 1e-8, 1e-6):
-        for t in (0.0, 1e-6, 1e-5, 3e-5, 0.3, 2.0, math.pi - 1e-5, math.pi):
-            observers.append(np.array(light.position) + 40.0 * (-f + off * (math.cos(t) * r + math.sin(t) * u)))
+    for delta in (1e-13, 1e-12, 1e-11, 1e-10, 1e-8, 1e-6):
+        for fraction in (0.0, 0.3, 0.6, 0.9, 1.5):
+            t = fraction * math.sqrt(delta / (math.pi * k))
+            observers.append(np.array(light.position) + 40.0 * (-f + delta * (math.cos(t) * r + math.sin(t) * u)))
     intensity, source, weight = both_paths(light, observers)
-    assert (source == PRIMARY).any() and (intensity > 0.2).any()
-    assert assert_exact(light, observers, intensity, source, weight) >= len(observers) - 2
+    assert (intensity > 0.2 + 1e-14).sum() >= 10
+    assert assert_exact(light, observers, intensity, source, weight) == len(observers)
 
 
 def test_cone_width_zero_is_empty():
@@ -402,12 +406,14 @@ def test_blend_near_the_poles_of_a_wide_lobe():
     r, u, f = nm.light_frame(light.lobe.light_direction, light.lobe.vertical_axis)
     observers = []
     for distance in (1e-3, 1e-6, 1e-9, 1e-11):
-        for t in (0.3, 1.9, 4.0):
+        # Beside +-r, v = atan2(y, z) = pi/2 - t: t = 1.52 and 1.67 put v between the planes, where w follows v.
+        for t in (0.3, 1.52, 1.67, 1.9, 4.0):
             for pole, side in ((u, r), (-u, r), (r, u), (-r, u)):
                 offset = distance * (math.cos(t) * side + math.sin(t) * f)
                 observers.append(np.array(light.position) + 40.0 * (pole + offset))
     intensity, source, weight = both_paths(light, observers)
-    assert assert_exact(light, observers, intensity, source, weight) > len(observers) // 2
+    assert (source == BLEND).sum() >= 8
+    assert assert_exact(light, observers, intensity, source, weight) == len(observers)
 
 
 def test_blend_rgb():

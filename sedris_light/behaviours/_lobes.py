@@ -284,12 +284,15 @@ def _accurate_components(px, py, pz, lx, ly, lz, frame, high_at, low_at):
 
 
 @_kernel
-def cone_zone(x, y, z, has_plane):
+def cone_zone(x, y, z):
     """Where the cone needs double-double components: straight behind the apex, where the direction of (x, y)
-    decides an elliptical cone's radius and |x|, |y| are tiny; and, when a plane splits the lobe, along +-r, where
-    the plane angle v = atan2(y, z) has both arguments small."""
+    decides an elliptical cone's radius and |x|, |y| are tiny against the rounding of the components.
+
+    (Near +-r the plane angle v = atan2(y, z) loses digits too, but every plane v = o passes through +-r: a sample
+    d rad from r whose rounded v is off by eps/d is within about eps rad of the plane when that flips its section.)
+    """
     ax, ay, az = abs(x), abs(y), abs(z)
-    return ((z < 0.0) & (ax + ay < ZONE * az)) | (has_plane & (ay + az < ZONE * ax))
+    return (z < 0.0) & (ax + ay < ZONE * az)
 
 
 @_kernel
@@ -522,7 +525,7 @@ def _decide_sample(px, py, pz, p, out_i, out_s, out_w, k, accurate):
         y = dx * p[P_FRAME + 3] + dy * p[P_FRAME + 4] + dz * p[P_FRAME + 5] + 0.0
         z = dx * p[P_FRAME + 6] + dy * p[P_FRAME + 7] + dz * p[P_FRAME + 8] + 0.0
     if p[P_KIND] == CONE:
-        if not accurate and cone_zone(x, y, z, p[C_HAS_PLANE] != 0.0):
+        if not accurate and cone_zone(x, y, z):
             return True
         value, code, weight = cone_decide(p, x, y, z)
     else:

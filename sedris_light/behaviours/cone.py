@@ -22,8 +22,8 @@ Three entry points, each returning (intensity float64, colour source uint8 codes
 Accuracy: theta / s and hypot(x / a, y / b) each keep their relative precision however close to the axis the
 sample is, so rho does too; the error of the intensity is a few ulps of rho times (full - min), plus what the
 frame components carry (a few ulps of |w|, which moves rho by about 1e-16 / min(a, b)). Straight behind an
-elliptical cone the radius depends on the direction of (x, y), which rounded components lose; near there, and
-near +-r where the plane angle v has both arguments small, the components are formed again in double-double.
+elliptical cone the radius depends on the direction of (x, y), which rounded components lose; near there the
+components are formed again in double-double.
 """
 from __future__ import annotations
 
@@ -117,7 +117,7 @@ def observers_reference(light: Light, xs, ys=None, zs=None, *, chunk: int = lb.N
         x, y, z = lb.rounded_components(light, px, py, pz)
         # Hidden is decided on the rounded components, as the kernel does; the rules on the accurate ones.
         hidden = lb.far_mask(light, px, py, pz) | (light.invisible_behind & (z < 0))
-        lb.redo_components(light, px, py, pz, x, y, z, lb.cone_zone(x, y, z, light.has_plane))
+        lb.redo_components(light, px, py, pz, x, y, z, lb.cone_zone(x, y, z))
         value, code, w = _rules(light, x, y, z, np.arctan2(y, z))
         value[hidden] = 0.0
         code[hidden] = lb.SOURCE_NONE
