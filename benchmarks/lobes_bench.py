@@ -9,6 +9,7 @@ Blend_Directional_Light (the DRM's approach-slope planes U = 0.027, L = -0.044 r
 
 * eval_cone_stream_ratio, eval_blend_stream_ratio: the fused kernels' rate over the baseline's (bar >= 0.35).
 * eval_cone_numpy_stream_ratio, eval_blend_numpy_stream_ratio: the plain-numpy references on the same arrays.
+* eval_lobes_pyramid_stream_ratio: the pyramid's kernel on the same arrays in the same run, for comparison.
 * eval_cone_max_abs_error, eval_blend_max_abs_error (with --accuracy): the worst error of the kernels against the
   50-digit reference in tests/mp_reference_lobes.py over random, near-axis, near-edge, near-plane and geocentric
   samples, leaving out 1e-12 rad about a jump as the accuracy rule does.
@@ -106,9 +107,15 @@ def figures(n: int = 10_000_000, threads: int = 1, repeat: int = 5, accuracy: in
     for module, light in lights.values():
         calls.append(lambda m=module, lt=light: m.observers_fast(lt, x, y, z, threads=threads, out=out))
         calls.append(lambda m=module, lt=light: m.observers_reference(lt, x, y, z))
+    # The pyramid's kernel on the same arrays, for comparison within the run (it writes no weight array).
+    pyramid = bench_light()
+    pyramid_out = (np.zeros(n), np.zeros(n, np.uint8))
+    calls.append(lambda: numerics.observer_intensity(pyramid, x, y, z, out_intensity=pyramid_out[0],
+                                                     out_source=pyramid_out[1], threads=threads))
     times = best_alternating(calls + [stream], repeat)
     t_stream = times[-1]
-    result = {"eval_lobes_samples": str(n), "eval_lobes_threads": str(threads)}
+    result = {"eval_lobes_samples": str(n), "eval_lobes_threads": str(threads),
+              "eval_lobes_pyramid_stream_ratio": f"{t_stream / times[-2]:.3f}"}
     for i, name in enumerate(lights):
         result[f"eval_{name}_stream_ratio"] = f"{t_stream / times[2 * i]:.3f}"
         result[f"eval_{name}_numpy_stream_ratio"] = f"{t_stream / times[2 * i + 1]:.3f}"

@@ -23,7 +23,7 @@ from sedris_light.behaviours import blend, cone
 from sedris_light.errors import EvaluationError, SedrisLightError
 from sedris_light.lights import Light, LightColour, Lobe
 
-PROPERTY = settings(max_examples=3000 if os.environ.get("SEDRIS_LONG_PROPERTIES") else 120, deadline=None,
+PROPERTY = settings(max_examples=3000 if os.environ.get("SEDRIS_LONG_PROPERTIES") else 300, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 TOL = 1e-12
 HALF_PI = math.pi / 2
