@@ -33,6 +33,7 @@ sys.path[:0] = [ROOT, os.path.join(ROOT, "tests"), HERE]
 from eval_bench import POSITION, Streaming, best_alternating, bench_light, observers_all_around  # noqa: E402
 from sedris_light import numerics  # noqa: E402
 from sedris_light.behaviours import blend, cone  # noqa: E402
+from sedris_light.behaviours import pyramid as pyramid_rule  # noqa: E402
 
 
 def cone_light(**overrides):
@@ -53,7 +54,7 @@ def accuracy_sets(rng, light, count):
     lobe, and geocentric with 1 m offsets."""
     import dataclasses
     k = max(1, count // 5)
-    r, u, f = numerics.light_frame(light.lobe.light_direction, light.lobe.vertical_axis)
+    r, u, f = numerics.exact_frame(light.lobe.light_direction, light.lobe.vertical_axis)
     a, b = light.lobe.horizontal_width / 2, light.lobe.vertical_width / 2
     x, y, z = observers_all_around(k, rng)
     sets = [(light, np.column_stack([x, y, z]))]
@@ -110,7 +111,7 @@ def figures(n: int = 10_000_000, threads: int = 1, repeat: int = 5, accuracy: in
     # The pyramid's kernel on the same arrays, for comparison within the run (it writes no weight array).
     pyramid = bench_light()
     pyramid_out = (np.zeros(n), np.zeros(n, np.uint8))
-    calls.append(lambda: numerics.observer_intensity(pyramid, x, y, z, out_intensity=pyramid_out[0],
+    calls.append(lambda: pyramid_rule.observer_intensity(pyramid, x, y, z, out_intensity=pyramid_out[0],
                                                      out_source=pyramid_out[1], threads=threads))
     times = best_alternating(calls + [stream], repeat)
     t_stream = times[-1]

@@ -20,6 +20,7 @@ from hypothesis import strategies as st
 import mp_reference_lobes as mpl
 from sedris_light import numerics as nm
 from sedris_light.behaviours import blend, cone
+from sedris_light.behaviours import pyramid as pyramid_rule
 from sedris_light.errors import EvaluationError, SedrisLightError
 from sedris_light.lights import Light, LightColour, Lobe
 
@@ -174,7 +175,7 @@ def test_elliptical_cone_falls_off_with_the_normalised_radius():
 def test_on_and_near_the_axis_keeps_its_digits():
     light = make_light(widths=(0.3, 0.1), direction=(0.6, -0.48, 0.64), vertical=(0.0, 0.0, 1.0), full=0.9,
                        minimum=0.2, position=(3.0, -7.0, 11.0))
-    r, u, f = nm.light_frame(light.lobe.light_direction, light.lobe.vertical_axis)
+    r, u, f = nm.exact_frame(light.lobe.light_direction, light.lobe.vertical_axis)
     observers = [np.array(light.position) + 7.0 * f]
     for off in (1e-10, 1e-13, 1e-16, 1e-200, 1e-310):
         for t in np.linspace(0, 6, 7):
@@ -260,7 +261,7 @@ def test_cone_straight_behind_is_outside_and_its_neighbourhood_exact():
     # ones have not. The edge is continuous (min, primary, on both sides), so nothing is exempt.
     light = make_light(widths=(2 * math.pi, 6.2), minimum=0.2, direction=(0.6, -0.48, 0.64),
                        vertical=(0.0, 0.28, 0.96), position=(3.0, -7.0, 11.0))
-    r, u, f = nm.light_frame(light.lobe.light_direction, light.lobe.vertical_axis)
+    r, u, f = nm.exact_frame(light.lobe.light_direction, light.lobe.vertical_axis)
     k = ((math.pi / 3.1) ** 2 - 1) / 2
     observers = []
     for delta in (1e-13, 1e-12, 1e-11, 1e-10, 1e-8, 1e-6):
@@ -307,7 +308,7 @@ def test_cone_geocentric_observers_with_one_metre_offsets():
                      minimum=0.05)
     rng = np.random.default_rng(7)
     for lt in (light, far):
-        r, u, f = nm.light_frame(lt.lobe.light_direction, lt.lobe.vertical_axis)
+        r, u, f = nm.exact_frame(lt.lobe.light_direction, lt.lobe.vertical_axis)
         spread = rng.uniform(-0.12, 0.12, (200, 2))
         observers = np.array(lt.position) + np.concatenate([
             rng.uniform(-1.0, 1.0, (200, 3)), f + spread[:, :1] * r + spread[:, 1:] * u])
@@ -403,7 +404,7 @@ def test_blend_near_the_poles_of_a_wide_lobe():
     # Along +-u, h = atan2(x, z) has both arguments small; along +-r, v does. Wide lobes reach both.
     light = approach_slope(widths=(3.3, 3.4), upper=0.3, lower=-0.2, direction=(0.6, -0.48, 0.64),
                            vertical=(0.0, 0.28, 0.96), position=(3.0, -7.0, 11.0))
-    r, u, f = nm.light_frame(light.lobe.light_direction, light.lobe.vertical_axis)
+    r, u, f = nm.exact_frame(light.lobe.light_direction, light.lobe.vertical_axis)
     observers = []
     for distance in (1e-3, 1e-6, 1e-9, 1e-11):
         # Beside +-r, v = atan2(y, z) = pi/2 - t: t = 1.52 and 1.67 put v between the planes, where w follows v.
@@ -456,13 +457,13 @@ def test_observer_at_the_light_is_an_error_naming_the_sample(kind):
         with pytest.raises(EvaluationError, match="sample 1 ") as info:
             evaluate(light, observers)
         assert info.value.sample_index == 1 and isinstance(info.value, SedrisLightError)
-    many = np.tile([[5.0, 5.0, 5.0]], (nm.PARALLEL_MIN_SAMPLES + 10, 1))
-    many[nm.PARALLEL_MIN_SAMPLES - 1] = (1.0, 2.0, 3.0)
+    many = np.tile([[5.0, 5.0, 5.0]], (pyramid_rule.PARALLEL_MIN_SAMPLES + 10, 1))
+    many[pyramid_rule.PARALLEL_MIN_SAMPLES - 1] = (1.0, 2.0, 3.0)
     many[-1] = (1.0, 2.0, 3.0)
     for threads in (1, 2):
         with pytest.raises(EvaluationError) as info:
             module.observers_fast(light, many, threads=threads)
-        assert info.value.sample_index == nm.PARALLEL_MIN_SAMPLES - 1
+        assert info.value.sample_index == pyramid_rule.PARALLEL_MIN_SAMPLES - 1
 
 
 @pytest.mark.parametrize("kind", ["cone", "blend"])
@@ -524,7 +525,7 @@ def test_chunk_boundaries(chunk, name):
 def test_parallel_path_is_the_serial_path_and_buffers_are_reused(name):
     light = KERNEL_LIGHTS[name]
     module = MODULES[kind_of(light)]
-    observers = _random_observers(nm.PARALLEL_MIN_SAMPLES + 4099, seed=5)
+    observers = _random_observers(pyramid_rule.PARALLEL_MIN_SAMPLES + 4099, seed=5)
     x, y, z = (np.ascontiguousarray(observers[:, k]) for k in range(3))
     serial = module.observers_fast(light, x, y, z, threads=1)
     n = x.shape[0]
@@ -589,7 +590,7 @@ def observers_of(draw, light, count=16):
     """Observers around a light: random directions, some near the axis, near the lobe's edge and near a plane,
     at distances of mm to km."""
     rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
-    r, u, f = nm.light_frame(light.lobe.light_direction, light.lobe.vertical_axis)
+    r, u, f = nm.exact_frame(light.lobe.light_direction, light.lobe.vertical_axis)
     directions = rng.standard_normal((count, 3))
     near = count // 4
     offsets = rng.standard_normal((near, 2)) * 10.0 ** rng.uniform(-12, 0, (near, 1))
@@ -615,11 +616,16 @@ def _fast_equals_reference(module, light, observers):
     fast = module.observers_fast(light, observers)
     slow = module.observers_reference(light, observers)
     # The kernel and numpy's atan2 and hypot may differ in the last ulp: a sample that close to a jump may
-    # fall either way. Everywhere else they agree to the ulp.
+    # fall either way. Everywhere else they agree to a few ulps of the angles, which a narrow lobe or two blend
+    # planes close together magnify (by 1/a, 1/(U - L)): both are held to the exact reference below.
     differ = fast[1] != slow[1]
     assert differ.sum() <= 1
     keep = ~differ
-    np.testing.assert_allclose(fast[0][keep], slow[0][keep], rtol=0, atol=2e-15)
+    scales = [light.lobe.horizontal_width / 2, light.lobe.vertical_width / 2]
+    if light.directional_class == "Blend_Directional_Light":
+        scales.append(light.upper_plane_angular_offset - light.lower_plane_angular_offset)
+    smallest = min([s for s in scales if s > 0] or [1.0])
+    np.testing.assert_allclose(fast[0][keep], slow[0][keep], rtol=0, atol=2e-15 + 4e-16 / smallest)
     return fast, slow
 
 

@@ -15,16 +15,17 @@ from __future__ import annotations
 
 from types import ModuleType
 
-from . import omnidirectional, pyramid
+from . import blend, cone, omnidirectional, pyramid, sources
 
 _RULES: dict[str, ModuleType] = {
     "Light_Rendering_Properties": omnidirectional,
     "Pyramid_Directional_Light": pyramid,
+    "Cone_Directional_Light": cone,
+    "Blend_Directional_Light": blend,
+    "Infinite_Light": sources,
+    "Positional_Light": sources,
+    "Spot_Light": sources,
 }
-
-
-def register(class_name: str, module: ModuleType) -> None:
-    _RULES[class_name] = module
 
 
 def rule_for(class_name: str) -> ModuleType:
@@ -34,21 +35,3 @@ def rule_for(class_name: str) -> ModuleType:
 
 def registered() -> tuple[str, ...]:
     return tuple(_RULES)
-
-
-def _register_optional() -> None:
-    # The other lobes and the light sources, each a module of its own beside this one.
-    import importlib
-    for class_name, module_name in (("Cone_Directional_Light", "cone"), ("Blend_Directional_Light", "blend"),
-                                    ("Infinite_Light", "sources"), ("Positional_Light", "sources"),
-                                    ("Spot_Light", "sources")):
-        try:
-            module = importlib.import_module(f"{__name__}.{module_name}")
-        except ModuleNotFoundError as exc:
-            if exc.name != f"{__name__}.{module_name}":
-                raise
-            continue
-        _RULES[class_name] = module
-
-
-_register_optional()

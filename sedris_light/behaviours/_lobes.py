@@ -33,9 +33,8 @@ SOURCE_PRIMARY = numerics.SOURCE_PRIMARY
 SOURCE_SECONDARY = numerics.SOURCE_SECONDARY
 SOURCE_BLEND = numerics.SOURCE_BLEND
 
-DEFAULT_CHUNK = numerics.DEFAULT_CHUNK
-NUMPY_CHUNK = numerics.NUMPY_CHUNK
-PARALLEL_MIN_SAMPLES = numerics.PARALLEL_MIN_SAMPLES
+# The pyramid's block sizes (measured there; see behaviours/pyramid.py), and for the same reasons.
+from .pyramid import DEFAULT_CHUNK, NUMPY_CHUNK, PARALLEL_MIN_SAMPLES  # noqa: E402
 
 HALF_PI = math.pi / 2     # fl(pi/2): what atan2 returns in the plane z = 0
 PI = math.pi              # fl(pi), below pi: every valid half-width is at most this

@@ -155,7 +155,7 @@ def observers_fast(light: Light, xs, ys=None, zs=None, *, chunk: int = lb.DEFAUL
                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The same as :func:`observers_reference`, by the fused compiled kernel.
 
-    ``threads``: as numerics.observer_intensity (None: numba's thread count for large inputs; 1: never a
+    ``threads``: as pyramid.observer_intensity (None: numba's thread count for large inputs; 1: never a
     thread). ``out``: optional (intensity, source, weight) buffers to reuse. The first call in a process compiles
     the kernel or loads it from numba's cache (a second or two).
     """
