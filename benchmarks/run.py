@@ -1,4 +1,4 @@
-"""Every benchmark of SPEC 7 and issue 6 in one run, with their bars.
+"""Every performance figure of docs/PERFORMANCE.md in one run, with their bars.
 
     python benchmarks/run.py            # full: 100,000 lights to convert and parse, the chart rewritten
     python benchmarks/run.py --quick    # a few minutes: 10,000 lights (still 10M observers), no chart
@@ -9,8 +9,13 @@ best of several runs (the machine is shared; other load only ever adds time):
 
 * ``eval``    benchmarks/eval_bench.py: eval_stream_ratio (bar >= 0.35), eval_inside_stream_ratio (no bar),
               eval_python_speedup (bar >= 50), eval_max_abs_error (bar <= 1e-12);
-* ``convert`` benchmarks/usd_bench.py (its two sides each in a fresh process of their own):
-              convert_sdf_time_ratio and convert_sdf_memory_ratio (bars <= 1.5);
+* ``lobes``   benchmarks/lobes_bench.py: eval_cone_stream_ratio and eval_blend_stream_ratio (bars >= 0.35), the
+              same 10M-observer measurement for a Cone and a Blend light, and their worst errors (bars <= 1e-12);
+* ``time``    benchmarks/time_bench.py: eval_time_overhead (bar <= 0.10), the extra cost of evaluating at a time;
+* ``convert`` benchmarks/usd_bench.py (its sides each in a fresh process of their own):
+              convert_sdf_time_ratio and convert_sdf_memory_ratio (the flat layout; bars <= 1.5),
+              convert_compact_time_ratio (bar <= 0.25), convert_compact_memory_ratio (bar <= 0.35) and
+              open_compact_ratio (bar <= 0.5);
 * ``parse``   benchmarks/parse_bench.py: parse_json_ratio (bar <= 3.0), parse_xml_ratio (bar <= 1.5);
 * ``methods`` benchmarks/methods.py: throughput and worst error of the evaluation methods, the Pareto front
               (method_library_on_front: bar = 1), the IES grid steps; with a chart path, the chart;
@@ -47,6 +52,14 @@ BARS = {
     "eval_stream_ratio": (">=", 0.35),
     "eval_python_speedup": (">=", 50.0),
     "eval_max_abs_error": ("<=", 1e-12),
+    "eval_cone_stream_ratio": (">=", 0.35),
+    "eval_blend_stream_ratio": (">=", 0.35),
+    "eval_cone_max_abs_error": ("<=", 1e-12),
+    "eval_blend_max_abs_error": ("<=", 1e-12),
+    "eval_time_overhead": ("<=", 0.10),
+    "convert_compact_time_ratio": ("<=", 0.25),
+    "convert_compact_memory_ratio": ("<=", 0.35),
+    "open_compact_ratio": ("<=", 0.5),
     "convert_sdf_time_ratio": ("<=", 1.5),
     "convert_sdf_memory_ratio": ("<=", 1.5),
     "parse_json_ratio": ("<=", 3.0),
@@ -55,13 +68,22 @@ BARS = {
 }
 #: Figures that must be printed, bar or not.
 REQUIRED = ["eval_stream_ratio", "eval_inside_stream_ratio", "eval_python_speedup", "eval_max_abs_error",
-            "convert_sdf_time_ratio", "convert_sdf_memory_ratio", "parse_json_ratio", "parse_xml_ratio"]
+            "eval_cone_stream_ratio", "eval_blend_stream_ratio", "eval_time_overhead",
+            "convert_sdf_time_ratio", "convert_sdf_memory_ratio", "convert_compact_time_ratio",
+            "convert_compact_memory_ratio", "open_compact_ratio", "parse_json_ratio", "parse_xml_ratio"]
 _COMPARE = {">=": operator.ge, "<=": operator.le}
-SECTIONS = ("eval", "convert", "parse", "methods", "batch")
+SECTIONS = ("eval", "lobes", "time", "convert", "parse", "methods", "batch")
 
 
 def area(figure: str) -> str:
-    """The area (section) that prints a figure: its name's first word."""
+    """The area (section) that prints a figure: its name's first word, or its first two for the lobes and time."""
+    first_two = "_".join(figure.split("_")[:2])
+    if first_two in ("eval_cone", "eval_blend", "eval_lobes"):
+        return "lobes"
+    if first_two == "eval_time":
+        return "time"
+    if first_two == "open_compact":
+        return "convert"
     return {"method": "methods"}.get(figure.split("_")[0], figure.split("_")[0])
 
 
@@ -79,6 +101,9 @@ def commands(quick: bool, threads: int, chart: str | None) -> dict[str, list[str
         "eval": [py, str(HERE / "eval_bench.py"), "--n", "10000000", "--threads", str(threads),
                  "--repeat", "3" if quick else "7", "--accuracy", "1000" if quick else "5000",
                  "--python-samples", "100000" if quick else "300000"],
+        "lobes": [py, str(HERE / "lobes_bench.py"), "--n", "10000000", "--threads", str(threads),
+                  "--repeat", "3" if quick else "7", "--accuracy", "400" if quick else "2000"],
+        "time": [py, str(HERE / "time_bench.py")] + (["--quick"] if quick else []),
         "convert": [py, str(HERE / "usd_bench.py"), "--lights", lights, "--repeat", "2" if quick else "3"],
         "parse": [py, str(HERE / "parse_bench.py"), "--lights", lights, "--repeat", "5"],
         "methods": methods,
