@@ -94,10 +94,13 @@ def evaluate_light(light: Light, *, positions=None, angles=None, t: float | None
     if t is not None:
         if not math.isfinite(t):
             raise EvaluationError(f"the time {t!r} is not a finite number of seconds")
-        light = timing.light_at(light, t)
+        steady, light = light, timing.light_at(light, t)
     rule = rule_for(light.directional_class)
     if positions is not None:
         points = _as_matrix(positions, 3, "observer positions")
+        if t is not None and light.moving is not None:
+            # Offsets from the moving light taken in double-double, the light placed at the origin.
+            light, points = timing.relative_observers(steady, t, points)
         h, v = numerics.plane_angles(light, points)
         xs, ys, zs = (np.ascontiguousarray(points[:, i]) for i in range(3))
         if len(points) >= COMPILED_MIN_SAMPLES:
