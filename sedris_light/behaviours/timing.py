@@ -151,7 +151,8 @@ def turned_lobe(lobe: Lobe, angle: float) -> Lobe:
 
 # ------------------------------------------------------------------------------------------------ motion
 
-def _two_sum(a: float, b: float) -> tuple[float, float]:
+def two_sum(a: float, b: float) -> tuple[float, float]:
+    """Knuth's error-free sum: s + e == a + b exactly, s the rounded sum."""
     s = a + b
     t = s - a
     return s, (a - (s - t)) + (b - t)
@@ -160,7 +161,8 @@ def _two_sum(a: float, b: float) -> tuple[float, float]:
 _SPLIT = 134217729.0   # 2**27 + 1: Dekker's splitter for binary64
 
 
-def _two_product(a: float, b: float) -> tuple[float, float]:
+def two_product(a: float, b: float) -> tuple[float, float]:
+    """Dekker's error-free product (no FMA needed): p + e == a * b exactly, p the rounded product."""
     p = a * b
     c = _SPLIT * a
     ah = c - (c - a)
@@ -174,18 +176,18 @@ def _two_product(a: float, b: float) -> tuple[float, float]:
 def displacement(moving: Moving, t: float) -> tuple[Vec3, Vec3]:
     """speed · max(0, t − delay) · direction as a double-double per axis: (high parts, low parts), their sum within
     about 2^-100 of the exact displacement of the binary64 values."""
-    tau, tau_low = _two_sum(t, -moving.delay)
+    tau, tau_low = two_sum(t, -moving.delay)
     if tau <= 0.0:
         # t - delay rounds to 0 only when it is 0 (Sterbenz), so tau <= 0 means t <= delay: not moving yet.
         return (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)
-    p, e = _two_product(moving.speed, tau)
+    p, e = two_product(moving.speed, tau)
     e += moving.speed * tau_low
-    distance, distance_low = _two_sum(p, e)
+    distance, distance_low = two_sum(p, e)
     highs, lows = [], []
     for d in moving.direction:
-        p, e = _two_product(distance, d)
+        p, e = two_product(distance, d)
         e += distance_low * d
-        high, low = _two_sum(p, e)
+        high, low = two_sum(p, e)
         highs.append(high)
         lows.append(low)
     return (highs[0], highs[1], highs[2]), (lows[0], lows[1], lows[2])
@@ -199,9 +201,9 @@ def moved_position(light: Light, t: float) -> tuple[Vec3, Vec3]:
     d_high, d_low = displacement(moving, t)
     highs, lows = [], []
     for x, dh, dl in zip(light.position, d_high, d_low):
-        s, e = _two_sum(x, dh)
+        s, e = two_sum(x, dh)
         e += dl
-        high, low = _two_sum(s, e)
+        high, low = two_sum(s, e)
         highs.append(high)
         lows.append(low)
     return (highs[0], highs[1], highs[2]), (lows[0], lows[1], lows[2])
