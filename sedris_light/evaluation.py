@@ -100,9 +100,10 @@ def evaluate_light(light: Light, *, positions=None, angles=None, t: float | None
         points = _as_matrix(positions, 3, "observer positions")
         if t is not None and light.moving is not None:
             # Offsets from the moving light taken in double-double, the light placed at the origin.
-            light, points = timing.relative_observers(steady, t, points)
-        h, v = numerics.plane_angles(light, points)
-        xs, ys, zs = (np.ascontiguousarray(points[:, i]) for i in range(3))
+            light, xs, ys, zs = timing.relative_observers(steady, t, points)
+        else:
+            xs, ys, zs = (np.ascontiguousarray(points[:, i]) for i in range(3))
+        h, v = numerics.plane_angles(light, xs, ys, zs)
         if len(points) >= COMPILED_MIN_SAMPLES:
             intensity, source, weight = rule.observers_fast(light, xs, ys, zs)
         else:

@@ -224,39 +224,32 @@ def light_at(light: Light, t: float) -> Light:
     return dataclasses.replace(light, **changes) if changes else light
 
 
-#: Rows per block of :func:`relative_observers`: three float64 columns of a block stay in a core's cache.
-_BLOCK = 1 << 15
-
-
-def relative_observers(light: Light, t: float, points: np.ndarray) -> tuple[Light, np.ndarray]:
-    """For a moving light: (the light at t placed at the origin, the observers' offsets from its position at t).
+def relative_observers(light: Light, t: float, points: np.ndarray) \
+        -> tuple[Light, np.ndarray, np.ndarray, np.ndarray]:
+    """For a moving light: (the light at t placed at the origin, x, y, z of the observers' offsets from its position
+    at t, each a contiguous array).
 
     Evaluating the returned light at the returned offsets is evaluating the light at t at ``points`` (N x 3), but
-    the offset P − L(t) is taken from the double-double L(t) as (P − high) − low: P − high is exact when the
+    each offset P − L(t) is taken from the double-double L(t) as (P − high) − low: P − high is exact when the
     observer is near the light (Sterbenz), so the offset is within about an ulp of itself however far the light has
-    moved. Rounding L(t) first would cost an ulp of |L(t)| instead. For a light that is not moving: (light at t,
-    points) unchanged.
+    moved. Rounding L(t) first would cost an ulp of |L(t)| instead. The columns are the copies evaluation makes
+    anyway, so this costs one extra pass (the low parts) and the check below.
 
     Raises :class:`EvaluationError` (with ``sample_index``) for an observer at the light's position at t.
     """
-    turned = light_at(light, t)
-    if light.moving is None:
-        return turned, points
     high, low = moved_position(light, t)
-    offsets = np.empty_like(points, dtype=np.float64)
-    high_row = np.asarray(high, dtype=np.float64)
-    low_row = np.asarray(low, dtype=np.float64)
-    has_low = bool(low_row.any())
-    for lo in range(0, points.shape[0], _BLOCK):
-        block = offsets[lo:lo + _BLOCK]
-        np.subtract(points[lo:lo + _BLOCK], high_row, out=block)
-        if has_low:
-            block -= low_row
-        at_light = ~block.any(axis=1)
-        if at_light.any():
-            index = lo + int(np.flatnonzero(at_light)[0])
-            err = EvaluationError(f"observer sample {index} (counting from 0) is at the light's position {high} "
-                                  f"at t = {t!r} s: it sees the light from no direction")
-            err.sample_index = index
-            raise err
-    return dataclasses.replace(turned, position=(0.0, 0.0, 0.0)), offsets
+    columns = []
+    for axis in range(3):
+        column = np.subtract(points[:, axis], high[axis])
+        if low[axis] != 0.0:
+            column -= low[axis]
+        columns.append(column)
+    xs, ys, zs = columns
+    at_light = np.flatnonzero((xs == 0.0) & (ys == 0.0) & (zs == 0.0))
+    if at_light.size:
+        index = int(at_light[0])
+        err = EvaluationError(f"observer sample {index} (counting from 0) is at the light's position {high} "
+                              f"at t = {t!r} s: it sees the light from no direction")
+        err.sample_index = index
+        raise err
+    return dataclasses.replace(light_at(light, t), position=(0.0, 0.0, 0.0)), xs, ys, zs
