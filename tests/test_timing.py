@@ -440,3 +440,34 @@ def test_the_time_samples_validate_and_carry_their_behaviours():
     assert all(l.strobing is not None for l in api.load(SAMPLES / "runway-strobes.json").lights)
     assert all(l.rotating_period is not None and l.lobe is not None
                for l in api.load(SAMPLES / "rotating-beacon.json").lights)
+
+
+# ------------------------------------------------------------------------------- the other lobes, when present
+
+@pytest.mark.parametrize("class_name", ["Pyramid_Directional_Light", "Cone_Directional_Light",
+                                        "Blend_Directional_Light"])
+def test_every_lobe_at_a_time_is_the_light_as_it_stands_then(class_name):
+    # Not exactness (tests/mp_reference_time.py covers the pyramid and the omnidirectional light): that a time
+    # reaches each class's rule the same way, turned, moved and switched.
+    from sedris_light.behaviours import registered
+    if class_name not in registered():
+        pytest.skip(f"no evaluation rule for {class_name} in this tree")
+    subject = dataclasses.replace(
+        light(widths=(1.2, 0.8), secondary=0.5), directional_class=class_name, has_plane=True,
+        plane_angular_offset=0.05, upper_plane_angular_offset=0.1, lower_plane_angular_offset=-0.1,
+        flashing=Flashing(2.0, 0.5, 1.5), rotating_period=9.0, moving=Moving(1.5, 1.0, unit((0.2, 0.3, 0.1))))
+    rng = np.random.default_rng(11)
+    for t in (0.25, 1.7, 3.2, 100000.9):
+        standing = dataclasses.replace(timing.light_at(subject, t), flashing=None, rotating_period=None, moving=None)
+        directions = rng.standard_normal((300, 3))
+        directions[:150] = np.array(standing.lobe.light_direction) + 0.3 * directions[:150]
+        directions /= np.linalg.norm(directions, axis=1)[:, None]
+        observers = np.array(standing.position) + directions * rng.uniform(10.0, 100.0, (300, 1))
+        got = evaluate_light(subject, positions=observers, t=t)
+        expected = evaluate_light(standing, positions=observers)
+        if timing.is_on(subject, t):
+            assert np.abs(got.intensity - expected.intensity).max() <= 1e-12
+            assert got.source.tolist() == expected.source.tolist()
+            assert np.allclose(got.primary_weight, expected.primary_weight, atol=1e-12, equal_nan=True)
+        else:
+            assert not got.intensity.any() and not got.source.any()
