@@ -94,16 +94,20 @@ def evaluate_light(light: Light, *, positions=None, angles=None, t: float | None
     if t is not None:
         if not math.isfinite(t):
             raise EvaluationError(f"the time {t!r} is not a finite number of seconds")
-        light = timing.light_at(light, t)
+        steady, light = light, timing.light_at(light, t)
     rule = rule_for(light.directional_class)
     if positions is not None:
         points = _as_matrix(positions, 3, "observer positions")
+        if t is not None and light.moving is not None:
+            # Offsets from the moving light taken in double-double, the light placed at the origin.
+            light, xs, ys, zs = timing.relative_observers(steady, t, points)
+        else:
+            xs, ys, zs = (np.ascontiguousarray(points[:, i]) for i in range(3))
         if light.directional_class == "Infinite_Light":
             # It lights every point alike and has no position to stand at (the Location is its vector's).
             h, v = np.full(len(points), np.nan), np.full(len(points), np.nan)
         else:
-            h, v = numerics.plane_angles(light, points)
-        xs, ys, zs = (np.ascontiguousarray(points[:, i]) for i in range(3))
+            h, v = numerics.plane_angles(light, xs, ys, zs)
         if len(points) >= COMPILED_MIN_SAMPLES:
             intensity, source, weight = rule.observers_fast(light, xs, ys, zs)
         else:
