@@ -14,6 +14,7 @@ from pxr import Gf, Sdf, Usd
 
 import mp_reference_time as ref
 from conftest import SAMPLES
+from sedris_light.numerics import fast_frame
 from sedris_light import api
 from sedris_light.behaviours import timing
 from sedris_light.evaluation import evaluate_light
@@ -213,7 +214,7 @@ def test_a_client_reads_the_turned_orientation_at_each_time_code(orient_type, pe
             exact = ref.exact_turned(light.lobe.light_direction, light.lobe.vertical_axis,
                                      ref.exact_angle(period, t))
             exact_f = unit([float(c) for c in exact])
-            _, _, exact_u = placement.light_frame(exact_f, light.lobe.vertical_axis)
+            _, exact_u, _ = fast_frame(exact_f, light.lobe.vertical_axis)
             worst = max(worst, angle_between(f, exact_f), angle_between(u, exact_u))
     assert worst <= TURN_TOLERANCE
 
