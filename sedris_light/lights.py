@@ -20,11 +20,22 @@ class LightColour:
 
 @dataclass(frozen=True, slots=True)
 class Lobe:
-    """A Pyramid_Directional_Light's lobe: full widths in radians, reference vectors normalised on read."""
+    """A lobe: full widths in radians, reference vectors normalised on read (and, where the file's differ in the
+    last bits, as the file gave them: USD keeps those)."""
     horizontal_width: float
     vertical_width: float
     light_direction: Vec3
     vertical_axis: Vec3
+    light_direction_as_read: Vec3 | None = None    # None: the same as light_direction
+    vertical_axis_as_read: Vec3 | None = None
+
+    @property
+    def read_light_direction(self) -> Vec3:
+        return self.light_direction if self.light_direction_as_read is None else self.light_direction_as_read
+
+    @property
+    def read_vertical_axis(self) -> Vec3:
+        return self.vertical_axis if self.vertical_axis_as_read is None else self.vertical_axis_as_read
 
 
 @dataclass(frozen=True, slots=True)

@@ -388,10 +388,11 @@ class ReferenceVector(DRMObject):
             report("vector-not-unit", f"unit_vector has length {length!r}; it must be 1 within {_UNIT_TOLERANCE}",
                    f"{pointer}/fields/unit_vector")
             return False
-        ux, uy, uz = x / length, y / length, z / length
-        if ux == x and uy == y and uz == z:
-            return None  # already unit to the last bit (a quotient keeps its dividend's sign, -0.0 included)
-        return construct(type(fields), {"vector_type": fields.vector_type, "unit_vector": [ux, uy, uz]})
+        return None  # the model keeps the vector as read; the light records normalise it (unit_of)
+
+    @property
+    def unit(self) -> tuple[float, float, float]:
+        return unit_of(self.fields.unit_vector)
 
     @property
     def has_location(self) -> bool:
@@ -443,8 +444,18 @@ class LobeData(DRMObject):
         return None
 
     def vector(self, vector_type: str) -> list[float]:
+        """The Reference_Vector of ``vector_type``, as read."""
         return next(c.fields.unit_vector for c in self.components
                     if isinstance(c, ReferenceVector) and c.fields.vector_type == vector_type)
+
+
+def unit_of(vector) -> tuple[float, float, float]:
+    """A vector normalised; one already unit to the last bit is kept as it is (a quotient keeps its dividend's
+    sign, -0.0 included)."""
+    x, y, z = vector
+    length = math.sqrt(x * x + y * y + z * z)
+    ux, uy, uz = x / length, y / length, z / length
+    return (x, y, z) if (ux == x and uy == y and uz == z) else (ux, uy, uz)
 
 
 def angle_between(a, c) -> float:

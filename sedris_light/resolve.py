@@ -5,9 +5,9 @@ import colorsys
 
 from .lights import Flashing, Light, LightColour, Lobe, Moving, Source, Strobing
 from .model import (AmbientColour, ColourIndex, ColourTableGroup, DiffuseColour, FlashingLightBehaviour,
-                    InfiniteLight, InlineColour, LobeData, Location3D, ReferenceVector, MovingLightBehaviour, PrimitiveColour,
-                    RotatingLightBehaviour, SpecularColour, SpotLight, StrobingLightBehaviour, Transmittal,
-                    TwinklingLightBehaviour)
+                    InfiniteLight, InlineColour, LobeData, Location3D, MovingLightBehaviour, PrimitiveColour,
+                    ReferenceVector, RotatingLightBehaviour, SpecularColour, SpotLight, StrobingLightBehaviour,
+                    Transmittal, TwinklingLightBehaviour, unit_of)
 
 
 def colour_data_rgb(data) -> tuple[float, float, float]:
@@ -33,9 +33,11 @@ def light_colour(colour: ColourIndex | InlineColour, groups: dict[str, ColourTab
 
 
 def _lobe(lobe_data: LobeData) -> Lobe:
-    return Lobe(lobe_data.fields.horizontal_width, lobe_data.fields.vertical_width,
-                tuple(lobe_data.vector("SE_REFVEC_LIGHT_DIRECTION")),
-                tuple(lobe_data.vector("SE_REFVEC_VERTICAL_AXIS")))
+    direction = tuple(lobe_data.vector("SE_REFVEC_LIGHT_DIRECTION"))
+    vertical = tuple(lobe_data.vector("SE_REFVEC_VERTICAL_AXIS"))
+    unit_direction, unit_vertical = unit_of(direction), unit_of(vertical)
+    return Lobe(lobe_data.fields.horizontal_width, lobe_data.fields.vertical_width, unit_direction, unit_vertical,
+                None if unit_direction == direction else direction, None if unit_vertical == vertical else vertical)
 
 
 def _time_behaviours(lrp) -> dict:
@@ -49,7 +51,7 @@ def _time_behaviours(lrp) -> dict:
         elif isinstance(behaviour, RotatingLightBehaviour):
             values["rotating_period"] = f.period
         elif isinstance(behaviour, MovingLightBehaviour):
-            values["moving"] = Moving(f.speed, f.delay, tuple(behaviour.direction))
+            values["moving"] = Moving(f.speed, f.delay, unit_of(behaviour.direction))
         elif isinstance(behaviour, TwinklingLightBehaviour):
             values["twinkling"] = True
     return values
@@ -98,7 +100,7 @@ def _source_light(source) -> Light:
     if isinstance(source, InfiniteLight):
         vector = source.component(ReferenceVector)
         position = tuple(vector.component(Location3D).fields.coordinates)
-        record = Source(direction=tuple(vector.fields.unit_vector), **common)
+        record = Source(direction=unit_of(vector.fields.unit_vector), **common)
         lobe = None
     else:
         position = tuple(source.location.fields.coordinates)
