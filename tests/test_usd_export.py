@@ -44,7 +44,9 @@ def _lights(stage: Usd.Stage) -> list[Usd.Prim]:
 
 def _authored_schemas(prim: Usd.Prim) -> list[str]:
     # Usd.Prim.GetAppliedSchemas leaves out schemas it does not know (the plugin is not loaded in this process).
-    return list(prim.GetPrimStack()[0].GetInfo("apiSchemas").prependedItems)
+    # They are said by the light's own spec (flat layout) or by the type it inherits (compact).
+    return [name for spec in prim.GetPrimStack() if spec.HasInfo("apiSchemas")
+            for name in spec.GetInfo("apiSchemas").prependedItems]
 
 
 def _get(prim: Usd.Prim, name: str):

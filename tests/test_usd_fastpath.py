@@ -14,7 +14,7 @@ def _both_ways(groups, samples=None, ies_assets=None):
     fast = Sdf.Layer.CreateAnonymous(".usda")
     lookup = (lambda gi, li, light: samples.get((gi, li))) if samples else None
     author_layer(fast, groups, srf=groups[0].srf if groups else None, sources=["a.json", "b.xml"], version="9.9",
-                 samples=lookup, ies_assets=ies_assets)
+                 samples=lookup, ies_assets=ies_assets, layout="flat")
     stage = write_with_usd_api(groups, sources=["a.json", "b.xml"], version="9.9", samples=samples,
                                ies_assets=ies_assets)
     return fast, stage
@@ -63,7 +63,7 @@ def test_composed_values_equal_usd_api(tmp_path):
     # Compare what a consumer sees through composition as well: every attribute value of every prim.
     lights = varied_lights(25)
     path = tmp_path / "fast.usdc"
-    write_stage([LightGroup("g", LSR, lights)], path, sources=["a.json", "b.xml"], version="9.9")
+    write_stage([LightGroup("g", LSR, lights)], path, sources=["a.json", "b.xml"], version="9.9", layout="flat")
     assert_valid(path)
     fast_stage = Usd.Stage.Open(str(path))
     reference = write_with_usd_api([LightGroup("g", LSR, lights)], sources=["a.json", "b.xml"], version="9.9")

@@ -35,7 +35,8 @@ def _as_usd_prints_it(path: Path) -> str:
 def test_seed_example_matches_golden(tmp_path, golden_name):
     name, make_light = SCENES[golden_name]
     written = tmp_path / golden_name
-    write_stage([LightGroup(name, LSR, [make_light()])], written, sources=[f"{name}.json"], version="golden")
+    write_stage([LightGroup(name, LSR, [make_light()])], written, sources=[f"{name}.json"], version="golden",
+                layout="flat")
     assert_valid(written)
     golden = GOLDEN / golden_name
     if os.environ.get("SEDRIS_LIGHT_UPDATE_GOLDEN") == "1":
@@ -55,5 +56,6 @@ def test_bundled_sample_gives_the_same_stage(tmp_path, golden_name):
     loaded = api.load(sample)
     written = tmp_path / golden_name
     write_stage([LightGroup(loaded.transmittal.name, loaded.transmittal.srf, loaded.lights)], written,
-                sources=[f"{name}.json"], version="golden")
+                sources=[f"{name}.json"], version="golden",
+                layout="flat")
     assert _as_usd_prints_it(written) == _as_usd_prints_it(GOLDEN / golden_name)

@@ -16,7 +16,7 @@ from test_usd_helpers import GEOCENTRIC, LSR, assert_valid, omni_light, seed_exa
 
 def _round_trip(tmp_path, groups, name="scene.usdc") -> dict:
     path = tmp_path / name
-    write_stage(groups, path, sources=["in.json"], version="test")
+    write_stage(groups, path, sources=["in.json"], version="test", layout="flat")
     assert_valid(path)
     return read_stage(path)
 
@@ -146,7 +146,7 @@ def test_several_groups_become_one_transmittal_or_one_each(tmp_path):
     path = tmp_path / "two.usda"
     write_stage([LightGroup("left", LSR, [seed_example_1(id="L")]),
                  LightGroup("right", LSR, [seed_example_2(id="L"), omni_light()])], path, sources=["a", "b"],
-                version="test")
+                version="test", layout="flat")
     assert_valid(path)
     merged = read_stage(path)
     assert merged["name"] == "left+right"

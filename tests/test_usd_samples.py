@@ -27,7 +27,7 @@ def test_bundled_sample_converts_to_a_valid_stage_and_back(tmp_path, name, suffi
     group = _group(SAMPLES / name)
     assert group.lights
     target = tmp_path / (Path(name).stem + suffix)
-    summary = write_stage([group], target, sources=[name], version="test")
+    summary = write_stage([group], target, sources=[name], version="test", layout="flat")
     assert_valid(target)
     assert summary.light_count == len(group.lights)
 

@@ -15,8 +15,11 @@ _NOT_IDENTIFIER = re.compile(r"[^A-Za-z0-9_]")
 # naming runs once per light).
 _ASCII_TO_IDENTIFIER = {c: ("_" if _NOT_IDENTIFIER.match(chr(c)) else chr(c)) for c in range(128)}
 
-#: The fan-out of the light hierarchy: no prim holds more than this many lights (SPEC 5, "about 1,000").
+#: The fan-out of the light hierarchy: no prim holds more than this many lights ("about 1,000").
 LIGHTS_PER_CHUNK = 1000
+
+#: The root-level class prim that holds a compact stage's light types (outside /World, so nothing draws them).
+TYPES_ROOT = "_sedris_types"
 
 
 def make_identifier(text: str) -> str:
@@ -65,3 +68,9 @@ def chunk_name(index: int, chunk_count: int) -> str:
     """
     width = max(4, len(str(max(chunk_count - 1, 0))))
     return f"Lights_{index:0{width}d}"
+
+
+def type_name(light_class: str, index: int) -> str:
+    """The name of the ``index``-th type of lights of ``light_class`` (a ``sedris:class`` value) in a compact stage:
+    ``Pyramid_Directional_Light_0000``, ... (at least four digits; numbered in the order lights first need them)."""
+    return f"{make_identifier(light_class)}_{index:04d}"

@@ -1,13 +1,24 @@
-"""Export lights to one OpenUSD stage (SPEC 5), through the Sdf layer API.
+"""Export lights to one OpenUSD stage, through the Sdf layer API.
 
-Stage layout (``/World`` is the default prim; every prim is a ``def``)::
+Two layouts hold the same lights; through ``Usd.Stage`` every light composes to the same prim type, applied schemas
+and attribute values in both.
 
-    /World                                   Xform
+``compact`` (the default): lights of one kind share a class prim that holds everything but their placement::
+
+    /World                                   Xform (the default prim)
       /<transmittal name>                    Xform, SedrisTransmittalAPI (one group per input transmittal)
         /Lights_0000                         Xform (a chunk: at most 1,000 lights)
-          /<Point id>                        SphereLight, [ShapingAPI,] SedrisLightAPI
+          /<Point id>                        def, inherits </_sedris_types/<type>>: placement, sourceId, lobe vectors
           ...
         /Lights_0001 ...
+    /_sedris_types                           class (outside /World: no client draws it)
+      /Pyramid_Directional_Light_0000        class SphereLight, [ShapingAPI,] SedrisLightAPI: the shared values
+      /Light_Rendering_Properties_0000 ...
+
+``flat``: the same hierarchy under ``/World`` without ``/_sedris_types``; every light is a ``def SphereLight`` with
+its schemas and every attribute of its own.
+
+What a light authors, and which of it is shared, is :mod:`sedris_light.usd.attributes`; this module only places it:
 
 - Every group is chunked, even a small one, so every light sits at the same depth: ``/World/<group>/<chunk>/<light>``.
   Chunk k holds the lights k*1000 .. k*1000+999 in input order. Names are unique within a group (across its
@@ -16,19 +27,17 @@ Stage layout (``/World`` is the default prim; every prim is a ``def``)::
   ``sedris_light = {format, sources, version, srf}``.
 - A GEOCENTRIC_3D group carries ``xformOp:translate`` (double3), the origin of :func:`placement.geocentric_origin`;
   its lights' translations are relative to it. A LOCAL_SPACE_RECTANGULAR_3D group has no transform op.
-- A light: ``inputs:radius = 0``, ``treatAsPoint = 1``, ``inputs:color`` = the primary RGB, ``inputs:intensity`` =
-  the primary full intensity (times ``candela_value`` when ``scale_intensity_by_candela`` and it is positive),
-  ``xformOp:translate`` (double3) and ``xformOp:orient`` (quatd, identity for an omnidirectional light) in that
-  order, so local -Z is the light direction f and local +Y the vertical axis u. A directional light also has
-  ShapingAPI's ``inputs:shaping:cone:angle`` and ``:softness`` (see :mod:`placement`) and, with IES, ``:ies:file``.
-- ``sedris:*`` attributes (:mod:`sedris_light.usd.schema`), authored explicitly on every light: class, sourceId,
-  primary colour and full intensity, the six ``lrp`` fields; for a directional light also the four ``lobe`` and
-  three ``pyramid`` fields (an omnidirectional light has no Pyramid_Directional_Light, so it has none); the two
-  ``secondary`` fields when the light has a secondary colour; the four ``samples`` arrays when samples are given.
+- Compact types: lights whose shared part (the prim type, the schemas and every shared value, bit for bit) is equal
+  share one type; types are named ``<sedris:class>_<nnnn>``, numbered per class in the order lights first need them,
+  so the same input gives the same stage byte for byte. A type's ``customData["sedris_light"]["typeLightCount"]`` is
+  the number of lights that inherit it (metadata, not an attribute: a light would inherit an attribute and so differ
+  from the flat layout). Samples go on the type with its first light's values; a light authors its own only where
+  they differ, so angle samples (the same for a whole type) are written once and observer samples per light.
 
 Why Sdf and not the Usd API: with no stage open on the layer there is no change processing or recomposition per
 edit, which makes authoring 100,000 lights several times faster; the tests check that the result is the same as
-the Usd API would author.
+the Usd API would author. Lights are authored one at a time from the model: the writer keeps no Python objects per
+light beyond its name (names must stay unique across a group's chunks).
 """
 from __future__ import annotations
 
@@ -37,20 +46,23 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Iterable, Mapping, Sequence, Union
 
-from pxr import Gf, Sdf, Tf, Vt
+from pxr import Sdf, Tf, Vt
 
 from .. import atomic
 from ..errors import OutputError
 from ..lights import Light
 from . import placement
+from .attributes import LightAttributes, Where, author, identical, in_table_order, light_attributes, sample_arrays
 from .errors import UsdExportError, usd_reason
-from .naming import LIGHTS_PER_CHUNK, UniqueNames, chunk_name
-from .schema import COLOUR_SOURCES, LIGHT_API, SRFS, TRANSMITTAL_API
+from .naming import LIGHTS_PER_CHUNK, TYPES_ROOT, UniqueNames, chunk_name, type_name
+from .schema import SRFS, TRANSMITTAL_API
 
 FORMAT = "sedris-light/1"
 SUFFIXES = (".usda", ".usdc")
 WORLD = "World"
 GEOCENTRIC = "GEOCENTRIC_3D"
+#: The layouts :func:`write_stage` writes; the first is the default.
+LAYOUTS = ("compact", "flat")
 
 
 @dataclass(frozen=True, slots=True)
@@ -78,14 +90,20 @@ class LightSamples:
 #: (group index, light index, light) that returns the samples of that light or None.
 SamplesSource = Union[Mapping[tuple[int, int], LightSamples], Callable[[int, int, Light], "LightSamples | None"]]
 
+#: A progress callback: ``(stage, done, total)`` with stage ``"writing"`` (done = lights authored so far, after each
+#: chunk) or ``"saving"`` (0 of 1 before the layer is saved, 1 of 1 after).
+Progress = Callable[[str, int, int], None]
+
 
 @dataclass(frozen=True, slots=True)
 class StageSummary:
-    """What :func:`write_stage` wrote."""
+    """What :func:`write_stage` wrote. ``type_count``: the class prims of a compact stage (0 for flat)."""
     target: Path
     light_count: int
     group_paths: tuple[str, ...]
     ies_files: tuple[Path, ...] = field(default=())
+    layout: str = LAYOUTS[0]
+    type_count: int = 0
 
 
 GroupLike = Union[LightGroup, tuple[str, str, Sequence[Light]]]
@@ -94,7 +112,8 @@ GroupLike = Union[LightGroup, tuple[str, str, Sequence[Light]]]
 def write_stage(groups: Iterable[GroupLike], target: str | os.PathLike, *, sources: Sequence[str], version: str,
                 samples: SamplesSource | None = None, ies_tolerance: float | None = None,
                 ies_folder: str | os.PathLike | None = None,
-                scale_intensity_by_candela: bool = False) -> StageSummary:
+                scale_intensity_by_candela: bool = False, layout: str = LAYOUTS[0],
+                progress: Progress | None = None) -> StageSummary:
     """Write the lights of ``groups`` (one per input transmittal) to the stage ``target`` (.usda or .usdc).
 
     ``groups``: :class:`LightGroup` objects or ``(name, srf, lights)`` tuples, all of one SRF.
@@ -105,11 +124,16 @@ def write_stage(groups: Iterable[GroupLike], target: str | os.PathLike, *, sourc
     profiles are written first, each atomically, so the stage never references a missing file; a failure after
     them leaves them in place (they are outputs, not temporary files).
     ``scale_intensity_by_candela``: ``inputs:intensity`` = full intensity x candela_value when candela_value > 0.
+    ``layout``: ``"compact"`` (lights of one kind inherit a shared class prim) or ``"flat"`` (every value on every
+    light); the module describes both.
+    ``progress``: see :data:`Progress`.
 
     The write is atomic: the stage goes to a temporary file beside ``target``, renamed into place at the end. Raises
     :class:`~sedris_light.errors.OutputError` for a bad target (other suffix, a folder, a missing folder) and
     :class:`UsdExportError` for lights that cannot form one stage (mixed or unknown SRFs, malformed samples).
     """
+    if layout not in LAYOUTS:
+        raise ValueError(f"unknown layout {layout!r}; expected one of {', '.join(LAYOUTS)}")
     target_path = Path(target)
     suffix = target_path.suffix.lower()
     if suffix not in SUFFIXES:
@@ -126,25 +150,42 @@ def write_stage(groups: Iterable[GroupLike], target: str | os.PathLike, *, sourc
         folder = Path(ies_folder) if ies_folder is not None else target_path.parent / f"{target_path.stem}_ies"
         profiles = write_ies_profiles(group_list, ies_tolerance, folder)
         ies_files = tuple(profiles.files)
-        ies_assets = {key: _relative_asset(path, target_path.parent) for key, path in profiles.by_light.items()}
+        relative: dict[Path, str] = {}  # one relative path per profile file, not one per light
+        for key, path in profiles.by_light.items():
+            asset = relative.get(path)
+            if asset is None:
+                asset = relative[path] = _relative_asset(path, target_path.parent)
+            ies_assets[key] = asset
 
     layer = Sdf.Layer.CreateAnonymous(suffix)
-    group_paths = author_layer(layer, group_list, srf=srf, sources=sources, version=version,
-                               samples=_samples_lookup(samples), ies_assets=ies_assets,
-                               scale_intensity_by_candela=scale_intensity_by_candela)
+    written = author_layer(layer, group_list, srf=srf, sources=sources, version=version,
+                           samples=_samples_lookup(samples), ies_assets=ies_assets,
+                           scale_intensity_by_candela=scale_intensity_by_candela, layout=layout, progress=progress)
+    if progress is not None:
+        progress("saving", 0, 1)
     atomic.write_with(target_path, lambda tmp: _export(layer, tmp, target_path))
+    if progress is not None:
+        progress("saving", 1, 1)
     return StageSummary(target=target_path, light_count=sum(len(g.lights) for g in group_list),
-                        group_paths=tuple(group_paths), ies_files=ies_files)
+                        group_paths=tuple(written.group_paths), ies_files=ies_files, layout=layout,
+                        type_count=written.type_count)
+
+
+@dataclass(frozen=True, slots=True)
+class AuthoredLayer:
+    """What :func:`author_layer` authored: the groups' prim paths and the number of compact types."""
+    group_paths: list[str]
+    type_count: int
 
 
 def author_layer(layer: Sdf.Layer, groups: Sequence[LightGroup], *, srf: str | None, sources: Sequence[str],
                  version: str, samples: Callable[[int, int, Light], LightSamples | None] | None = None,
                  ies_assets: Mapping[tuple[int, int], str] | None = None,
-                 scale_intensity_by_candela: bool = False) -> list[str]:
+                 scale_intensity_by_candela: bool = False, layout: str = LAYOUTS[0],
+                 progress: Progress | None = None) -> AuthoredLayer:
     """Author the whole stage into ``layer`` (which must be empty and have no stage open on it).
 
     ``ies_assets`` maps (group index, light index) to the asset path of the light's IES profile.
-    Returns the groups' prim paths.
     """
     layer.defaultPrim = WORLD
     # upAxis and metersPerUnit are pseudo-root metadata fields, authored as UsdGeom.SetStageUpAxis would.
@@ -156,6 +197,8 @@ def author_layer(layer: Sdf.Layer, groups: Sequence[LightGroup], *, srf: str | N
     layer.customLayerData = {"sedris_light": layer_data}
 
     world = Sdf.PrimSpec(layer, WORLD, Sdf.SpecifierDef, "Xform")
+    placer = _CompactLayout(layer) if layout == "compact" else _FlatLayout()
+    counter = _Counter(sum(len(g.lights) for g in groups), progress)
     group_names = UniqueNames()
     paths = []
     for group_index, group in enumerate(groups):
@@ -163,8 +206,9 @@ def author_layer(layer: Sdf.Layer, groups: Sequence[LightGroup], *, srf: str | N
         group_spec = _author_group(world, group_names.claim(group.name), group, origin)
         paths.append(str(group_spec.path))
         _author_lights(group_spec, group_index, group, origin, samples, ies_assets or {},
-                       scale_intensity_by_candela)
-    return paths
+                       scale_intensity_by_candela, placer, counter)
+    placer.finish()
+    return AuthoredLayer(paths, placer.type_count)
 
 
 # -- groups --------------------------------------------------------------------------------------------------------
@@ -173,9 +217,7 @@ _T = Sdf.ValueTypeNames
 _VARYING = Sdf.VariabilityVarying
 _UNIFORM = Sdf.VariabilityUniform
 _TRANSLATE = "xformOp:translate"
-_ORIENT = "xformOp:orient"
 _TRANSLATE_ONLY = Vt.TokenArray([_TRANSLATE])
-_TRANSLATE_ORIENT = Vt.TokenArray([_TRANSLATE, _ORIENT])
 
 
 def _author_group(world: Sdf.PrimSpec, name: str, group: LightGroup,
@@ -199,139 +241,121 @@ def group_origin(group: LightGroup) -> tuple[float, float, float]:
 
 # -- lights --------------------------------------------------------------------------------------------------------
 
-_DIRECTIONAL_SCHEMAS = Sdf.TokenListOp.Create(prependedItems=["ShapingAPI", LIGHT_API])
-_OMNI_SCHEMAS = Sdf.TokenListOp.Create(prependedItems=[LIGHT_API])
+class _Counter:
+    """Counts authored lights for the progress callback, which hears of every chunk."""
+
+    def __init__(self, total: int, progress: Progress | None):
+        self.total, self.done, self._progress = total, 0, progress
+        if progress is not None:
+            progress("writing", 0, total)
+
+    def add(self, count: int) -> None:
+        self.done += count
+        if self._progress is not None:
+            self._progress("writing", self.done, self.total)
 
 
 def _author_lights(group_spec: Sdf.PrimSpec, group_index: int, group: LightGroup,
                    origin: tuple[float, float, float],
                    samples: Callable[[int, int, Light], LightSamples | None] | None,
-                   ies_assets: Mapping[tuple[int, int], str], scale_intensity_by_candela: bool) -> None:
+                   ies_assets: Mapping[tuple[int, int], str], scale_intensity_by_candela: bool,
+                   placer: "_FlatLayout | _CompactLayout", counter: _Counter) -> None:
     lights = group.lights
-    ox, oy, oz = origin
     names = UniqueNames()
     chunk_count = -(-len(lights) // LIGHTS_PER_CHUNK)
-
-    # Locals: this loop runs once per light and its cost is mostly Python overhead around the Sdf calls.
-    AttributeSpec = Sdf.AttributeSpec
-    PrimSpec = Sdf.PrimSpec
-    Def = Sdf.SpecifierDef
-    T_Float, T_Bool, T_Color3f, T_Double3, T_Quatd, T_TokenArray = \
-        _T.Float, _T.Bool, _T.Color3f, _T.Double3, _T.Quatd, _T.TokenArray
-    T_Token, T_String, T_Double, T_Vector3d, T_Color3d, T_Asset = \
-        _T.Token, _T.String, _T.Double, _T.Vector3d, _T.Color3d, _T.Asset
-    VARYING, UNIFORM = _VARYING, _UNIFORM
-    cone_angle = placement.cone_angle_degrees
-    softness_of = placement.cone_softness
-    orientation = placement.orientation_quaternion
-    identity = placement.IDENTITY_QUATERNION
-    order = _TRANSLATE_ORIENT
-    Quatd = Gf.Quatd
-
+    plain = Where(origin, None, None, scale_intensity_by_candela)  # the usual case: one object for every light
+    place = placer.light
     for chunk_index in range(chunk_count):
-        chunk = PrimSpec(group_spec, chunk_name(chunk_index, chunk_count), Def, "Xform")
+        chunk = Sdf.PrimSpec(group_spec, chunk_name(chunk_index, chunk_count), Sdf.SpecifierDef, "Xform")
         start = chunk_index * LIGHTS_PER_CHUNK
-        for light_index in range(start, min(start + LIGHTS_PER_CHUNK, len(lights))):
+        stop = min(start + LIGHTS_PER_CHUNK, len(lights))
+        for light_index in range(start, stop):
             light = lights[light_index]
-            lobe = light.lobe
-            primary = light.primary
-            prim = PrimSpec(chunk, names.claim(light.source_id), Def, "SphereLight")
-            prim.SetInfo("apiSchemas", _DIRECTIONAL_SCHEMAS if lobe is not None else _OMNI_SCHEMAS)
-
-            intensity = primary.full_intensity
-            if scale_intensity_by_candela and light.candela_value > 0.0:
-                intensity *= light.candela_value
-            AttributeSpec(prim, "inputs:color", T_Color3f, VARYING, False).default = primary.rgb
-            AttributeSpec(prim, "inputs:intensity", T_Float, VARYING, False).default = intensity
-            AttributeSpec(prim, "inputs:radius", T_Float, VARYING, False).default = 0.0
-            AttributeSpec(prim, "treatAsPoint", T_Bool, VARYING, False).default = True
-            x, y, z = light.position
-            AttributeSpec(prim, _TRANSLATE, T_Double3, VARYING, False).default = (x - ox, y - oy, z - oz)
-            if lobe is not None:
-                quat = orientation(lobe.light_direction, lobe.vertical_axis)
-            else:
-                quat = identity
-            AttributeSpec(prim, _ORIENT, T_Quatd, VARYING, False).default = Quatd(quat[0], quat[1], quat[2], quat[3])
-            AttributeSpec(prim, "xformOpOrder", T_TokenArray, UNIFORM, False).default = order
-
-            AttributeSpec(prim, "sedris:class", T_Token, VARYING, True).default = light.directional_class
-            AttributeSpec(prim, "sedris:sourceId", T_String, VARYING, True).default = light.source_id
-            if lobe is not None:
-                AttributeSpec(prim, "inputs:shaping:cone:angle", T_Float, VARYING, False).default = \
-                    cone_angle(lobe.horizontal_width, lobe.vertical_width)
-                AttributeSpec(prim, "inputs:shaping:cone:softness", T_Float, VARYING, False).default = \
-                    softness_of(light.use_full_intensity, light.minimum_colour_intensity, primary.full_intensity)
-                asset = ies_assets.get((group_index, light_index))
-                if asset is not None:
-                    AttributeSpec(prim, "inputs:shaping:ies:file", T_Asset, VARYING, False).default = \
-                        Sdf.AssetPath(asset)
-                AttributeSpec(prim, "sedris:lobe:horizontalWidth", T_Double, VARYING, True).default = \
-                    lobe.horizontal_width
-                AttributeSpec(prim, "sedris:lobe:verticalWidth", T_Double, VARYING, True).default = \
-                    lobe.vertical_width
-                AttributeSpec(prim, "sedris:lobe:lightDirection", T_Vector3d, VARYING, True).default = \
-                    lobe.light_direction
-                AttributeSpec(prim, "sedris:lobe:verticalAxis", T_Vector3d, VARYING, True).default = \
-                    lobe.vertical_axis
-                AttributeSpec(prim, "sedris:pyramid:useFullIntensity", T_Bool, VARYING, True).default = \
-                    light.use_full_intensity
-                AttributeSpec(prim, "sedris:pyramid:minimumColourIntensity", T_Double, VARYING, True).default = \
-                    light.minimum_colour_intensity
-                AttributeSpec(prim, "sedris:pyramid:invisibleBehind", T_Bool, VARYING, True).default = \
-                    light.invisible_behind
-            AttributeSpec(prim, "sedris:primary:colour", T_Color3d, VARYING, True).default = primary.rgb
-            AttributeSpec(prim, "sedris:primary:fullIntensity", T_Double, VARYING, True).default = \
-                primary.full_intensity
-            secondary = light.secondary
-            if secondary is not None:
-                AttributeSpec(prim, "sedris:secondary:colour", T_Color3d, VARYING, True).default = secondary.rgb
-                AttributeSpec(prim, "sedris:secondary:fullIntensity", T_Double, VARYING, True).default = \
-                    secondary.full_intensity
-            AttributeSpec(prim, "sedris:lrp:displayType", T_Token, VARYING, True).default = light.display_type
-            AttributeSpec(prim, "sedris:lrp:candelaValue", T_Double, VARYING, True).default = light.candela_value
-            AttributeSpec(prim, "sedris:lrp:lightDiameter", T_Double, VARYING, True).default = light.light_diameter
-            AttributeSpec(prim, "sedris:lrp:lightExtinguishingRange", T_Double, VARYING, True).default = \
-                light.light_extinguishing_range
-            AttributeSpec(prim, "sedris:lrp:randomAreaLight", T_Bool, VARYING, True).default = \
-                light.random_area_light
-            AttributeSpec(prim, "sedris:lrp:activeLightValue", T_Bool, VARYING, True).default = \
-                light.active_light_value
-            if samples is not None:
-                light_samples = samples(group_index, light_index, light)
-                if light_samples is not None:
-                    _author_samples(prim, light_samples, light)
+            where = plain
+            asset = ies_assets.get((group_index, light_index)) if ies_assets else None
+            light_samples = samples(group_index, light_index, light) if samples is not None else None
+            if asset is not None or light_samples is not None:
+                where = Where(origin, asset,
+                              sample_arrays(light_samples, light) if light_samples is not None else None,
+                              scale_intensity_by_candela)
+            place(chunk, names.claim(light.source_id), light, light_attributes(light, where))
+        counter.add(stop - start)
 
 
-def _author_samples(prim: Sdf.PrimSpec, samples: LightSamples, light: Light) -> None:
-    import numpy as np
+class _FlatLayout:
+    """Every light a ``def`` of its prim type with its schemas and all its values."""
+    type_count = 0
 
-    arrays = []
-    for label, values in (("horizontal_angle", samples.horizontal_angle), ("vertical_angle", samples.vertical_angle),
-                          ("intensity", samples.intensity)):
-        try:
-            array = np.asarray(values, dtype=np.float64).reshape(-1)
-        except (TypeError, ValueError):
-            raise UsdExportError(f"light {light.source_id!r}: samples {label} is not an array of numbers",
-                                 pointer=light.pointer) from None
-        arrays.append(array)
-    sources = [str(s) for s in samples.colour_source]
-    lengths = {len(a) for a in arrays} | {len(sources)}
-    if len(lengths) != 1:
-        raise UsdExportError(f"light {light.source_id!r}: sample arrays differ in length ({sorted(lengths)})",
-                             pointer=light.pointer)
-    unknown = sorted(set(sources) - set(COLOUR_SOURCES))
-    if unknown:
-        raise UsdExportError(f"light {light.source_id!r}: unknown colour source(s) {unknown}; "
-                             f"expected one of {', '.join(COLOUR_SOURCES)}", pointer=light.pointer)
-    h, v, intensity = arrays
-    Sdf.AttributeSpec(prim, "sedris:samples:horizontalAngle", _T.DoubleArray, _VARYING, True).default = \
-        Vt.DoubleArray.FromNumpy(h)
-    Sdf.AttributeSpec(prim, "sedris:samples:verticalAngle", _T.DoubleArray, _VARYING, True).default = \
-        Vt.DoubleArray.FromNumpy(v)
-    Sdf.AttributeSpec(prim, "sedris:samples:intensity", _T.DoubleArray, _VARYING, True).default = \
-        Vt.DoubleArray.FromNumpy(intensity)
-    Sdf.AttributeSpec(prim, "sedris:samples:colourSource", _T.TokenArray, _VARYING, True).default = \
-        Vt.TokenArray(sources)
+    def __init__(self):
+        self._schemas: dict[tuple[str, ...], Sdf.TokenListOp] = {}
+
+    def light(self, chunk: Sdf.PrimSpec, name: str, light: Light, attributes: LightAttributes) -> None:
+        prim = Sdf.PrimSpec(chunk, name, Sdf.SpecifierDef, attributes.prim_type)
+        prim.SetInfo("apiSchemas", _schema_list(self._schemas, attributes.api_schemas))
+        author(prim, in_table_order(attributes))
+
+    def finish(self) -> None:
+        pass
+
+
+@dataclass(slots=True)
+class _Type:
+    spec: Sdf.PrimSpec
+    inherits: Sdf.PathListOp
+    typical: tuple          # the values the class holds for the typical attributes, in the lights' order
+    light_count: int = 0
+
+
+class _CompactLayout:
+    """Lights that inherit a class prim per distinct shared part, made when the first light of it comes."""
+
+    def __init__(self, layer: Sdf.Layer):
+        self._layer = layer
+        self._root: Sdf.PrimSpec | None = None
+        self._types: dict[bytes, _Type] = {}
+        self._numbers: dict[str, int] = {}
+        self._schemas: dict[tuple[str, ...], Sdf.TokenListOp] = {}
+
+    @property
+    def type_count(self) -> int:
+        return len(self._types)
+
+    def light(self, chunk: Sdf.PrimSpec, name: str, light: Light, attributes: LightAttributes) -> None:
+        key = attributes.type_key()
+        kind = self._types.get(key)
+        if kind is None:
+            kind = self._types[key] = self._new_type(light, attributes)
+        kind.light_count += 1
+        prim = Sdf.PrimSpec(chunk, name, Sdf.SpecifierDef)
+        prim.SetInfo("inheritPaths", kind.inherits)
+        author(prim, attributes.own)
+        if attributes.typical:
+            author(prim, tuple(item for item, held in zip(attributes.typical, kind.typical)
+                               if not identical(item[1], held)))
+
+    def _new_type(self, light: Light, attributes: LightAttributes) -> _Type:
+        if self._root is None:
+            self._root = Sdf.PrimSpec(self._layer, TYPES_ROOT, Sdf.SpecifierClass)
+        base = light.directional_class
+        number = self._numbers.get(base, 0)
+        self._numbers[base] = number + 1
+        spec = Sdf.PrimSpec(self._root, type_name(base, number), Sdf.SpecifierClass, attributes.prim_type)
+        spec.SetInfo("apiSchemas", _schema_list(self._schemas, attributes.api_schemas))
+        author(spec, attributes.shared)
+        author(spec, attributes.typical)
+        return _Type(spec, Sdf.PathListOp.Create(prependedItems=[spec.path]),
+                     tuple(value for _, value in attributes.typical))
+
+    def finish(self) -> None:
+        for kind in self._types.values():
+            kind.spec.SetInfo("customData", {"sedris_light": {"typeLightCount": kind.light_count}})
+
+
+def _schema_list(cache: dict[tuple[str, ...], Sdf.TokenListOp], schemas: tuple[str, ...]) -> Sdf.TokenListOp:
+    listop = cache.get(schemas)
+    if listop is None:
+        listop = cache[schemas] = Sdf.TokenListOp.Create(prependedItems=list(schemas))
+    return listop
 
 
 # -- helpers -------------------------------------------------------------------------------------------------------

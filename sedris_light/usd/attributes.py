@@ -1,0 +1,330 @@
+"""What a light prim says: its prim type, its applied schemas and every attribute with its value, in one table.
+
+This module knows nothing of how a stage is laid out. :func:`light_attributes` splits a light's values in three
+parts, and the layouts of :mod:`sedris_light.usd.writer` only decide where each part goes:
+
+- ``shared``: every value a light has in common with lights of the same kind (colours, intensities, lobe widths,
+  the DRM fields, the ShapingAPI cone, the IES file, ``xformOpOrder``). With the prim type and the applied schemas
+  it is what makes two lights the same type: the compact layout writes it once, on a class prim that the lights
+  inherit;
+- ``own``: what every light has to itself: ``xformOp:translate``, ``xformOp:orient``, ``sedris:sourceId`` and
+  the two lobe vectors;
+- ``typical``: values that are usually a type's but may be a light's: the evaluated samples. Samples at plane
+  angles depend only on the shared part (so every light of a type has the same), samples at observer positions
+  depend on the light's placement too. The compact layout puts the first light's value on the type and lets a
+  light author its own only where it differs, so it is right either way without being told which.
+
+The flat layout writes all three parts on every light.
+
+To export another kind of light (a Cone or Blend lobe, a time behaviour, a light source), add a section to
+:data:`SECTIONS`: a test of the light that says when the section applies, and its rows. A row is an
+:class:`Attribute` (name, type, which part) and a function of ``(light, where)`` that gives its value as plain
+Python (floats, tuples, strings, numpy arrays); the conversion to USD values is the attribute's. ``sedris:``
+attributes take their type from the schema table in :mod:`sedris_light.usd.schema`, so the schema plugin and
+what is written cannot drift apart.
+"""
+from __future__ import annotations
+
+import dataclasses
+import io
+import pickle
+from dataclasses import dataclass
+from typing import Any, Callable, Sequence
+
+from pxr import Gf, Sdf, Vt
+
+from ..lights import Light
+from . import placement
+from .errors import UsdExportError
+from .schema import ATTRIBUTE_TYPES, COLOUR_SOURCES, LIGHT_API
+
+SHARED, OWN, TYPICAL = 0, 1, 2
+
+_T = Sdf.ValueTypeNames
+
+
+def _vec3d(value):
+    return Gf.Vec3d(value[0], value[1], value[2])
+
+
+def _vec3f(value):
+    return Gf.Vec3f(value[0], value[1], value[2])
+
+
+def _quatd(value):
+    return Gf.Quatd(value[0], value[1], value[2], value[3])
+
+
+def _double_array(value):
+    return Vt.DoubleArray.FromNumpy(value)
+
+
+#: How a plain Python value becomes what ``Sdf.AttributeSpec.default`` takes, per value type. Converting
+#: explicitly is exact (the same rounding as USD's own conversion) and several times faster than letting the
+#: bindings match a tuple against every overload. Types not listed take the Python value as it is.
+_TO_USD: dict[str, Callable[[Any], Any]] = {
+    "double3": _vec3d, "vector3d": _vec3d, "color3d": _vec3d, "color3f": _vec3f, "quatd": _quatd,
+    "asset": Sdf.AssetPath, "token[]": Vt.TokenArray, "double[]": _double_array,
+}
+
+
+@dataclass(frozen=True, eq=False, slots=True)
+class Attribute:
+    """One attribute a light may author. Compared and hashed by identity: each is defined once, here."""
+    name: str
+    type_name: Sdf.ValueTypeName
+    custom: bool
+    part: int                                    # SHARED, OWN or TYPICAL
+    variability: Sdf.Variability
+    to_usd: Callable[[Any], Any] | None          # None: the value is authored as it is
+    order: int = 0                               # its row's place in the table (set by _numbered)
+
+
+def _attribute(name: str, type_name: str, part: int, *, custom: bool, uniform: bool = False) -> Attribute:
+    return Attribute(name, Sdf.ValueTypeNames.Find(type_name), custom, part,
+                     Sdf.VariabilityUniform if uniform else Sdf.VariabilityVarying, _TO_USD.get(type_name))
+
+
+def _usd(name: str, type_name: str, part: int = SHARED, *, uniform: bool = False) -> Attribute:
+    """An attribute of a UsdLux or UsdGeom schema (not custom)."""
+    return _attribute(name, type_name, part, custom=False, uniform=uniform)
+
+
+def _sedris(name: str, part: int = SHARED) -> Attribute:
+    """A ``sedris:`` attribute: custom, its type from the schema table (a KeyError here means: add it there)."""
+    return _attribute(name, ATTRIBUTE_TYPES[name], part, custom=True)
+
+
+@dataclass(frozen=True, slots=True)
+class Where:
+    """What a light's values depend on besides the light: its group's origin and the stage's options."""
+    origin: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    ies_asset: str | None = None                 # the asset path of the light's IES profile
+    samples: tuple | None = None                 # the checked sample arrays (:func:`sample_arrays`)
+    scale_intensity_by_candela: bool = False
+
+
+def _intensity(light: Light, where: Where) -> float:
+    intensity = light.primary.full_intensity
+    if where.scale_intensity_by_candela and light.candela_value > 0.0:
+        intensity *= light.candela_value
+    return intensity
+
+
+def _translation(light: Light, where: Where) -> tuple[float, float, float]:
+    (x, y, z), (ox, oy, oz) = light.position, where.origin
+    return (x - ox, y - oy, z - oz)
+
+
+def _orientation(light: Light, where: Where) -> tuple[float, float, float, float]:
+    lobe = light.lobe
+    if lobe is None:
+        return placement.IDENTITY_QUATERNION
+    return placement.orientation_quaternion(lobe.light_direction, lobe.vertical_axis)
+
+
+_PLACEMENT_ORDER = ("xformOp:translate", "xformOp:orient")
+
+
+# When a section applies.
+def _always(light: Light, where: Where) -> bool:
+    return True
+
+
+def _directional(light: Light, where: Where) -> bool:
+    return light.lobe is not None
+
+
+def _with_ies(light: Light, where: Where) -> bool:
+    return light.lobe is not None and where.ies_asset is not None
+
+
+def _pyramid(light: Light, where: Where) -> bool:
+    return light.directional_class == "Pyramid_Directional_Light"
+
+
+def _with_secondary(light: Light, where: Where) -> bool:
+    return light.secondary is not None
+
+
+def _with_samples(light: Light, where: Where) -> bool:
+    return where.samples is not None
+
+Row = tuple[Attribute, Callable[[Light, Where], Any]]
+Section = tuple[Callable[[Light, Where], bool], tuple[Row, ...]]
+
+
+def _numbered(sections: tuple[Section, ...]) -> tuple[Section, ...]:
+    rows = [row for _, section_rows in sections for row in section_rows]
+    names = [attribute.name for attribute, _ in rows]
+    duplicates = sorted({name for name in names if names.count(name) > 1})
+    if duplicates:  # a light would author one of them twice
+        raise ValueError(f"attributes in more than one row: {duplicates}")
+    number = {id(attribute): index for index, (attribute, _) in enumerate(rows)}
+    return tuple((applies, tuple((dataclasses.replace(attribute, order=number[id(attribute)]), value_of)
+                                 for attribute, value_of in section_rows))
+                 for applies, section_rows in sections)
+
+
+#: (when it applies, rows). The order of the rows is the order in which the flat layout authors them.
+SECTIONS: tuple[Section, ...] = _numbered((
+    (_always, (
+        (_usd("inputs:color", "color3f"), lambda light, where: light.primary.rgb),
+        (_usd("inputs:intensity", "float"), _intensity),
+        (_usd("inputs:radius", "float"), lambda light, where: 0.0),
+        (_usd("treatAsPoint", "bool"), lambda light, where: True),
+        (_usd("xformOp:translate", "double3", OWN), _translation),
+        (_usd("xformOp:orient", "quatd", OWN), _orientation),
+        (_usd("xformOpOrder", "token[]", uniform=True), lambda light, where: _PLACEMENT_ORDER),
+        (_sedris("sedris:class"), lambda light, where: light.directional_class),
+        (_sedris("sedris:sourceId", OWN), lambda light, where: light.source_id),
+    )),
+    # A directional behaviour: its lobe, and ShapingAPI's cone as the nearest UsdLux picture of it.
+    (_directional, (
+        (_usd("inputs:shaping:cone:angle", "float"),
+         lambda light, where: placement.cone_angle_degrees(light.lobe.horizontal_width, light.lobe.vertical_width)),
+        (_usd("inputs:shaping:cone:softness", "float"),
+         lambda light, where: placement.cone_softness(light.use_full_intensity, light.minimum_colour_intensity,
+                                                      light.primary.full_intensity)),
+    )),
+    (_with_ies, (
+        (_usd("inputs:shaping:ies:file", "asset"), lambda light, where: where.ies_asset),
+    )),
+    (_directional, (
+        (_sedris("sedris:lobe:horizontalWidth"), lambda light, where: light.lobe.horizontal_width),
+        (_sedris("sedris:lobe:verticalWidth"), lambda light, where: light.lobe.vertical_width),
+        (_sedris("sedris:lobe:lightDirection", OWN), lambda light, where: light.lobe.light_direction),
+        (_sedris("sedris:lobe:verticalAxis", OWN), lambda light, where: light.lobe.vertical_axis),
+    )),
+    (_pyramid, (
+        (_sedris("sedris:pyramid:useFullIntensity"), lambda light, where: light.use_full_intensity),
+        (_sedris("sedris:pyramid:minimumColourIntensity"), lambda light, where: light.minimum_colour_intensity),
+        (_sedris("sedris:pyramid:invisibleBehind"), lambda light, where: light.invisible_behind),
+    )),
+    (_always, (
+        (_sedris("sedris:primary:colour"), lambda light, where: light.primary.rgb),
+        (_sedris("sedris:primary:fullIntensity"), lambda light, where: light.primary.full_intensity),
+    )),
+    (_with_secondary, (
+        (_sedris("sedris:secondary:colour"), lambda light, where: light.secondary.rgb),
+        (_sedris("sedris:secondary:fullIntensity"), lambda light, where: light.secondary.full_intensity),
+    )),
+    (_always, (
+        (_sedris("sedris:lrp:displayType"), lambda light, where: light.display_type),
+        (_sedris("sedris:lrp:candelaValue"), lambda light, where: light.candela_value),
+        (_sedris("sedris:lrp:lightDiameter"), lambda light, where: light.light_diameter),
+        (_sedris("sedris:lrp:lightExtinguishingRange"), lambda light, where: light.light_extinguishing_range),
+        (_sedris("sedris:lrp:randomAreaLight"), lambda light, where: light.random_area_light),
+        (_sedris("sedris:lrp:activeLightValue"), lambda light, where: light.active_light_value),
+    )),
+    (_with_samples, (
+        (_sedris("sedris:samples:horizontalAngle", TYPICAL), lambda light, where: where.samples[0]),
+        (_sedris("sedris:samples:verticalAngle", TYPICAL), lambda light, where: where.samples[1]),
+        (_sedris("sedris:samples:intensity", TYPICAL), lambda light, where: where.samples[2]),
+        (_sedris("sedris:samples:colourSource", TYPICAL), lambda light, where: where.samples[3]),
+    )),
+))
+
+_DIRECTIONAL_SCHEMAS = ("ShapingAPI", LIGHT_API)
+_OMNI_SCHEMAS = (LIGHT_API,)
+
+Values = tuple[tuple[Attribute, Any], ...]
+
+
+@dataclass(frozen=True, slots=True)
+class LightAttributes:
+    """Everything a light prim says, split as the module explains."""
+    prim_type: str
+    api_schemas: tuple[str, ...]
+    shared: Values
+    own: Values
+    typical: Values
+
+    def type_key(self) -> bytes:
+        """Equal for two lights exactly when their prim type, schemas, shared values and the names of their typical
+        attributes are equal, value for value and type for type (see :func:`exact_bytes`)."""
+        return exact_bytes((self.prim_type, self.api_schemas, tuple((a.name, v) for a, v in self.shared),
+                            tuple(a.name for a, _ in self.typical)))
+
+
+def exact_bytes(value: Any) -> bytes:
+    """Plain values (tuples, str, float, bool, int) as bytes that are equal exactly when the values are.
+
+    Not the values themselves: Python's equality takes -0.0 for 0.0 and True for 1, and a class prim that held one
+    for the other would give a light a value that differs from the flat layout's. Pickled floats are their bits;
+    ``fast`` turns off the memo, whose back references depend on which objects are the same, not on their values.
+    """
+    buffer = io.BytesIO()
+    pickler = pickle.Pickler(buffer, 5)
+    pickler.fast = True
+    pickler.dump(value)
+    return buffer.getvalue()
+
+
+def light_attributes(light: Light, where: Where) -> LightAttributes:
+    """The prim type, applied schemas and attribute values of ``light`` (see the module)."""
+    parts: tuple[list, list, list] = ([], [], [])
+    for applies, rows in SECTIONS:
+        if applies(light, where):
+            for attribute, value_of in rows:
+                parts[attribute.part].append((attribute, value_of(light, where)))
+    schemas = _DIRECTIONAL_SCHEMAS if light.lobe is not None else _OMNI_SCHEMAS
+    return LightAttributes("SphereLight", schemas, tuple(parts[SHARED]), tuple(parts[OWN]), tuple(parts[TYPICAL]))
+
+
+def in_table_order(attributes: LightAttributes) -> Values:
+    """All the values of a light, in the order of the table's rows."""
+    return tuple(sorted(attributes.shared + attributes.own + attributes.typical, key=_row_order))
+
+
+def _row_order(item: tuple[Attribute, Any]) -> int:
+    return item[0].order
+
+
+def author(prim: Sdf.PrimSpec, values: Values) -> None:
+    """Author ``values`` on ``prim`` (a prim spec of a layer with no stage open)."""
+    AttributeSpec = Sdf.AttributeSpec
+    for attribute, value in values:
+        spec = AttributeSpec(prim, attribute.name, attribute.type_name, attribute.variability, attribute.custom)
+        convert = attribute.to_usd
+        spec.default = value if convert is None else convert(value)
+
+
+def identical(a: Any, b: Any) -> bool:
+    """Whether two plain values author the same USD value, bit for bit (NaN equals NaN, -0.0 differs from 0.0)."""
+    if type(a) is not type(b):
+        return False
+    if hasattr(a, "tobytes"):  # a numpy array
+        return a.dtype == b.dtype and a.shape == b.shape and a.tobytes() == b.tobytes()
+    return a == b and exact_bytes(a) == exact_bytes(b)
+
+
+def sample_arrays(samples, light: Light) -> tuple:
+    """The four sample arrays of ``samples`` (a :class:`~sedris_light.usd.writer.LightSamples`), checked:
+    (h, v, intensity) as float64 numpy arrays and the colour sources as a tuple of str."""
+    import numpy as np
+
+    arrays = []
+    for label, values in (("horizontal_angle", samples.horizontal_angle), ("vertical_angle", samples.vertical_angle),
+                          ("intensity", samples.intensity)):
+        try:
+            array = np.ascontiguousarray(np.asarray(values, dtype=np.float64).reshape(-1))
+        except (TypeError, ValueError):
+            raise UsdExportError(f"light {light.source_id!r}: samples {label} is not an array of numbers",
+                                 pointer=light.pointer) from None
+        arrays.append(array)
+    sources = tuple(str(s) for s in samples.colour_source)
+    lengths = {len(a) for a in arrays} | {len(sources)}
+    if len(lengths) != 1:
+        raise UsdExportError(f"light {light.source_id!r}: sample arrays differ in length ({sorted(lengths)})",
+                             pointer=light.pointer)
+    unknown = sorted(set(sources) - set(COLOUR_SOURCES))
+    if unknown:
+        raise UsdExportError(f"light {light.source_id!r}: unknown colour source(s) {unknown}; "
+                             f"expected one of {', '.join(COLOUR_SOURCES)}", pointer=light.pointer)
+    return (arrays[0], arrays[1], arrays[2], sources)
+
+
+def attribute_names(sections: Sequence = SECTIONS) -> tuple[str, ...]:
+    """Every attribute name the table can author, in table order."""
+    return tuple(attribute.name for _, rows in sections for attribute, _ in rows)
