@@ -1,28 +1,41 @@
-"""Conversion benchmark: sedris-light's USD writer against a bare Sdf script (SPEC 7, issue 6).
+"""Conversion benchmark: sedris-light's USD writer, both layouts, against a bare Sdf script writing the flat layout.
 
     python benchmarks/usd_bench.py            # 100,000 lights
     python benchmarks/usd_bench.py --quick    # 10,000 lights
     python benchmarks/usd_bench.py --lights N --repeat R
+    python benchmarks/usd_bench.py --worker compact --lights 1000000 --out /tmp/x.usdc   # one side, by hand
 
 From another script: ``measure(count, repeat)`` returns the same figures as a dict.
 
-Prints ``name: value`` lines, among them ``convert_sdf_time_ratio`` and ``convert_sdf_memory_ratio`` (bars: <= 1.5).
+Prints ``name: value`` lines, among them (bars in brackets):
 
-Each side runs in a fresh Python process, so neither inherits the other's heap:
+- ``convert_sdf_time_ratio``, ``convert_sdf_memory_ratio`` [<= 1.5]: the flat layout against the bare script;
+- ``convert_compact_time_ratio`` [<= 0.25], ``convert_compact_memory_ratio`` [<= 0.35]: the compact layout (the
+  default) against the same bare script writing the flat layout;
+- ``open_compact_ratio`` [<= 0.5]: ``Usd.Stage.Open`` of the compact stage and a traversal of its lights, against
+  the same for the flat stage.
 
-- ``library``: builds the model (a list of :class:`sedris_light.lights.Light`) and then times
-  :func:`sedris_light.usd.write_stage` from that model to the saved ``.usdc`` (atomic write included);
+The scene is an airfield's: a dozen kinds of light (runway edge, centreline, threshold, PAPI, taxiway, obstruction...),
+each light with its own position and its own direction (no two alike), as real transmittals have them.
+
+Each side runs in a fresh Python process, so none inherits another's heap:
+
+- ``library`` and ``compact``: build the model (a list of :class:`sedris_light.lights.Light`) and then time
+  :func:`sedris_light.usd.write_stage` (``layout="flat"``, ``layout="compact"``) from that model to the saved
+  ``.usdc`` (atomic write included);
 - ``bare``: builds plain data (per light its prim name and a list of ``(attribute, type, variability, custom,
   value)`` with every value already computed, tuples and floats) and then times the plainest Sdf script that writes
-  the same prims, attribute names, types and values: ``Sdf.PrimSpec``, ``Sdf.AttributeSpec(...).default = value``,
-  ``layer.Export``.
+  the same prims, attribute names, types and values as the flat layout: ``Sdf.PrimSpec``,
+  ``Sdf.AttributeSpec(...).default = value``, ``layer.Export``;
+- ``open``: times ``Usd.Stage.Open`` of a stage written above and a ``Traverse`` that counts its lights.
 
 Memory is the process's peak RSS (``ru_maxrss``) above its RSS right after its imports, so it counts each side's
-input data, its layer, and the save. The two sides run alternately, ``--repeat`` times each (3 by default), and
+input data, its layer, and the save. The sides run alternately, ``--repeat`` times each (3 by default), and
 each side's best time and smallest peak are kept: the machine is shared, and other load only ever adds (the
-process CPU-time ratio and every run's time are printed too, to show that noise). Before
-measuring, both sides write the same 300 lights to ``.usda`` and the
-texts are compared, so the two really write the same scene.
+process CPU-time ratio and every run's time are printed too, to show that noise). Before measuring, the flat
+layout and the bare script write the same 300 lights to ``.usda`` and the texts are compared, so the two really
+write the same scene; and every light of the compact stage of those lights composes to the same type, schemas and
+attribute values as in the flat stage.
 """
 from __future__ import annotations
 
@@ -43,19 +56,41 @@ LSR = "LOCAL_SPACE_RECTANGULAR_3D"
 GROUP_NAME = "benchmark"
 SOURCES = ["benchmark.json"]
 VERSION = "bench"
+SIDES = ("library", "bare", "compact")
 
 
 # -- the scene ------------------------------------------------------------------------------------------------------
 
-def raw_lights(count: int, seed: int = 2024):
-    """Deterministic raw parameters of ``count`` lights: runway-like, 3 in 4 directional, every other with a secondary.
+WHITE, RED, GREEN, YELLOW, BLUE = (1.0, 1.0, 1.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (1.0, 0.8, 0.2), (0.0, 0.3, 1.0)
 
-    Plain tuples, shared by both sides: the library makes Light records of them, the bare script plain values.
+#: The kinds of light: (directional, widths, use_full, minimum, invisible_behind, primary (rgb, full intensity),
+#: secondary or None, candela).
+KINDS = (
+    (True, (0.35, 0.12), False, 0.1, True, (WHITE, 1.0), None, 10000.0),          # runway edge
+    (True, (0.35, 0.12), False, 0.1, True, (YELLOW, 1.0), None, 10000.0),         # runway edge, caution zone
+    (True, (0.20, 0.10), False, 0.0, False, (WHITE, 0.9), (RED, 1.0), 5000.0),    # centreline
+    (True, (0.60, 0.20), True, 0.0, True, (GREEN, 0.9), (RED, 1.0), 8000.0),      # threshold / runway end
+    (True, (0.30, 0.15), True, 0.2, True, (WHITE, 1.0), None, 5000.0),           # touchdown zone
+    (True, (0.40, 0.20), False, 0.0, True, (WHITE, 1.0), None, 20000.0),          # approach
+    (True, (0.52, 0.12), True, 0.0, True, (WHITE, 1.0), (RED, 1.0), 15000.0),     # PAPI
+    (True, (0.80, 0.30), False, 0.0, False, (GREEN, 0.8), None, 200.0),           # taxiway centreline
+    (True, (0.60, 0.15), True, 0.0, True, (RED, 1.0), None, 1000.0),              # stop bar
+    (False, (0.0, 0.0), False, 0.0, False, (BLUE, 0.8), None, 200.0),             # taxiway edge
+    (False, (0.0, 0.0), False, 0.0, False, (RED, 1.0), None, 2000.0),             # obstruction
+    (False, (0.0, 0.0), False, 0.0, False, (WHITE, 1.0), None, 0.0),              # apron
+)
+
+
+def raw_lights(count: int, seed: int = 2024):
+    """Deterministic raw parameters of ``count`` lights: ``KINDS`` in turn (3 in 4 directional), every light with its
+    own position and heading.
+
+    Plain tuples, shared by all sides: the library makes Light records of them, the bare script plain values.
     """
     rng = random.Random(seed)
     for i in range(count):
+        directional, widths, use_full, minimum, invisible_behind, primary, secondary, candela = KINDS[i % len(KINDS)]
         position = (rng.uniform(-4000, 4000), rng.uniform(-30, 30), rng.uniform(0, 5))
-        directional = i % 4 != 3
         heading = rng.uniform(0, 2 * math.pi)
         direction = (math.cos(heading), math.sin(heading), 0.05)
         n = math.hypot(*direction)
@@ -64,15 +99,15 @@ def raw_lights(count: int, seed: int = 2024):
             "id": f"runway-{i:06d}",
             "position": position,
             "directional": directional,
-            "widths": (rng.uniform(0.1, 1.2), rng.uniform(0.05, 0.6)),
+            "widths": widths,
             "direction": direction,
             "vertical_axis": (0.0, 0.0, 1.0),
-            "use_full": i % 3 == 0,
-            "minimum": 0.1 if i % 5 == 0 else 0.0,
-            "invisible_behind": i % 2 == 0,
-            "primary": ((1.0, rng.uniform(0.8, 1.0), rng.uniform(0.5, 1.0)), 0.9 if i % 2 else 1.0),
-            "secondary": ((1.0, 0.0, 0.0), 1.0) if i % 2 == 0 else None,
-            "candela": rng.uniform(100, 20000),
+            "use_full": use_full,
+            "minimum": minimum,
+            "invisible_behind": invisible_behind,
+            "primary": primary,
+            "secondary": secondary,
+            "candela": candela,
         }
 
 
@@ -155,9 +190,13 @@ def build_plain(count: int):
 
 # -- the two writers ------------------------------------------------------------------------------------------------
 
-def write_library(model, path: Path) -> None:
+def write_library(model, path: Path, layout: str = "flat") -> None:
     from sedris_light.usd import LightGroup, write_stage
-    write_stage([LightGroup(GROUP_NAME, LSR, model)], path, sources=SOURCES, version=VERSION)
+    write_stage([LightGroup(GROUP_NAME, LSR, model)], path, sources=SOURCES, version=VERSION, layout=layout)
+
+
+def write_compact(model, path: Path) -> None:
+    write_library(model, path, layout="compact")
 
 
 def write_bare(plain, path: Path) -> None:
@@ -205,18 +244,33 @@ def _rss_bytes() -> int:
 
 def worker(side: str, count: int, out: Path) -> dict:
     """Run one side in this (fresh) process; return seconds and peak bytes above the post-import RSS."""
-    import pxr.Sdf  # noqa: F401  (the imports both sides need, before the baseline)
+    import pxr.Sdf  # noqa: F401  (the imports every side needs, before the baseline)
     import pxr.Gf  # noqa: F401
+    import pxr.Usd  # noqa: F401
+    import pxr.UsdLux  # noqa: F401
     import sedris_light.usd  # noqa: F401
     import sedris_light.usd.placement  # noqa: F401
     baseline = _rss_bytes()
-    data = build_model(count) if side == "library" else build_plain(count)
+    if side == "open":
+        start, start_cpu = time.perf_counter(), time.process_time()
+        lights = open_and_traverse(out)
+        seconds, cpu_seconds = time.perf_counter() - start, time.process_time() - start_cpu
+        return {"seconds": seconds, "cpu_seconds": cpu_seconds, "lights": lights}
+    data = build_plain(count) if side == "bare" else build_model(count)
+    write = {"library": write_library, "bare": write_bare, "compact": write_compact}[side]
     start, start_cpu = time.perf_counter(), time.process_time()
-    (write_library if side == "library" else write_bare)(data, out)
+    write(data, out)
     seconds, cpu_seconds = time.perf_counter() - start, time.process_time() - start_cpu
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024  # kilobytes on Linux
     return {"seconds": seconds, "cpu_seconds": cpu_seconds, "peak_bytes": peak - baseline,
             "file_bytes": out.stat().st_size}
+
+
+def open_and_traverse(path: Path) -> int:
+    """What a client does first with a stage: open it and walk its lights. Returns the number of lights."""
+    from pxr import Usd, UsdLux
+    stage = Usd.Stage.Open(str(path))
+    return sum(1 for prim in stage.Traverse() if prim.IsA(UsdLux.SphereLight))
 
 
 def _run_worker(side: str, count: int, out: Path) -> dict:
@@ -228,12 +282,26 @@ def _run_worker(side: str, count: int, out: Path) -> dict:
 
 
 def check_same_scene(folder: Path, count: int = 300) -> None:
-    """Both sides write the same .usda text for a small scene (else the comparison would be meaningless)."""
-    library, bare = folder / "check_library.usda", folder / "check_bare.usda"
-    write_library(build_model(count), library)
+    """The flat layout and the bare script write the same .usda text, and the compact layout composes to the same
+    lights, for a small scene (else the comparisons would be meaningless)."""
+    library, bare, compact = folder / "check_library.usda", folder / "check_bare.usda", folder / "check_compact.usda"
+    model = build_model(count)
+    write_library(model, library)
     write_bare(build_plain(count), bare)
+    write_compact(model, compact)
     if library.read_text() != bare.read_text():
         raise SystemExit("usd_bench: the library and the bare script do not write the same scene")
+    if _composed_lights(library) != _composed_lights(compact):
+        raise SystemExit("usd_bench: the compact and the flat stage do not compose to the same lights")
+
+
+def _composed_lights(path: Path) -> list:
+    from pxr import Usd, UsdLux
+    stage = Usd.Stage.Open(str(path))
+    return [(str(prim.GetPath()), prim.GetTypeName(), tuple(prim.GetAppliedSchemas()),
+             sorted((a.GetName(), str(a.GetTypeName()), repr(a.Get())) for a in prim.GetAttributes()
+                    if a.HasAuthoredValue()))
+            for prim in stage.Traverse() if prim.IsA(UsdLux.SphereLight)]
 
 
 def measure(count: int, repeat: int = 3) -> dict[str, float]:
@@ -243,31 +311,48 @@ def measure(count: int, repeat: int = 3) -> dict[str, float]:
     with tempfile.TemporaryDirectory(prefix="usd_bench_") as tmp:
         folder = Path(tmp)
         check_same_scene(folder)
-        runs = {"library": [], "bare": []}
+        runs = {side: [] for side in SIDES + ("open_flat", "open_compact")}
         for _ in range(max(1, repeat)):
-            for side in ("library", "bare"):
+            for side in SIDES:
                 out = folder / f"{side}.usdc"
                 runs[side].append(_run_worker(side, count, out))
-                out.unlink()
-    library_seconds = min(r["seconds"] for r in runs["library"])
-    bare_seconds = min(r["seconds"] for r in runs["bare"])
-    library_cpu = min(r["cpu_seconds"] for r in runs["library"])
-    bare_cpu = min(r["cpu_seconds"] for r in runs["bare"])
-    library_peak = min(r["peak_bytes"] for r in runs["library"])
-    bare_peak = min(r["peak_bytes"] for r in runs["bare"])
+                if side == "bare":
+                    out.unlink()
+        # The stages of the last runs, each opened in a fresh process (nothing of them in the file cache's favour:
+        # both were written just now).
+        for _ in range(max(1, repeat)):
+            for side, stage in (("open_flat", "library"), ("open_compact", "compact")):
+                runs[side].append(_run_worker("open", count, folder / f"{stage}.usdc"))
+        if {r["lights"] for r in runs["open_flat"] + runs["open_compact"]} != {count}:
+            raise SystemExit("usd_bench: a stage opened with the wrong number of lights")
+
+    def best(side: str, key: str = "seconds") -> float:
+        return min(r[key] for r in runs[side])
+
     return {
         "convert_lights": count,
-        "convert_library_seconds": round(library_seconds, 3),
-        "convert_bare_sdf_seconds": round(bare_seconds, 3),
-        "convert_library_peak_mb": round(library_peak / 1e6, 1),
-        "convert_bare_sdf_peak_mb": round(bare_peak / 1e6, 1),
+        "convert_library_seconds": round(best("library"), 3),
+        "convert_bare_sdf_seconds": round(best("bare"), 3),
+        "convert_compact_seconds": round(best("compact"), 3),
+        "convert_library_peak_mb": round(best("library", "peak_bytes") / 1e6, 1),
+        "convert_bare_sdf_peak_mb": round(best("bare", "peak_bytes") / 1e6, 1),
+        "convert_compact_peak_mb": round(best("compact", "peak_bytes") / 1e6, 1),
         "convert_usdc_mb": round(runs["library"][0]["file_bytes"] / 1e6, 1),
-        "convert_sdf_time_ratio": round(library_seconds / bare_seconds, 3),
-        "convert_sdf_memory_ratio": round(library_peak / bare_peak, 3),
+        "convert_compact_usdc_mb": round(runs["compact"][0]["file_bytes"] / 1e6, 1),
+        "convert_sdf_time_ratio": round(best("library") / best("bare"), 3),
+        "convert_sdf_memory_ratio": round(best("library", "peak_bytes") / best("bare", "peak_bytes"), 3),
+        "convert_compact_time_ratio": round(best("compact") / best("bare"), 3),
+        "convert_compact_memory_ratio": round(best("compact", "peak_bytes") / best("bare", "peak_bytes"), 3),
+        "open_flat_seconds": round(best("open_flat"), 3),
+        "open_compact_seconds": round(best("open_compact"), 3),
+        "open_compact_ratio": round(best("open_compact") / best("open_flat"), 3),
         # Process CPU time: less sensitive than wall time to other load on a shared machine (information only).
-        "convert_sdf_cpu_time_ratio": round(library_cpu / bare_cpu, 3),
-        "convert_library_runs_seconds": " ".join(f"{r['seconds']:.2f}" for r in runs["library"]),
-        "convert_bare_sdf_runs_seconds": " ".join(f"{r['seconds']:.2f}" for r in runs["bare"]),
+        "convert_sdf_cpu_time_ratio": round(best("library", "cpu_seconds") / best("bare", "cpu_seconds"), 3),
+        "convert_compact_cpu_time_ratio": round(best("compact", "cpu_seconds") / best("bare", "cpu_seconds"), 3),
+        "open_compact_cpu_time_ratio": round(best("open_compact", "cpu_seconds") / best("open_flat", "cpu_seconds"),
+                                             3),
+        **{f"{'convert' if side in SIDES else 'open'}_{side.replace('open_', '')}_runs_seconds":
+           " ".join(f"{r['seconds']:.2f}" for r in runs[side]) for side in runs},
     }
 
 
@@ -276,8 +361,9 @@ def main(argv=None) -> int:
     parser.add_argument("--lights", type=int, default=None)
     parser.add_argument("--quick", action="store_true", help="10,000 lights instead of 100,000")
     parser.add_argument("--repeat", type=int, default=3, help="runs of each side (best kept)")
-    parser.add_argument("--worker", choices=["library", "bare"], help=argparse.SUPPRESS)
-    parser.add_argument("--out", type=Path, help=argparse.SUPPRESS)
+    parser.add_argument("--worker", choices=SIDES + ("open",),
+                        help="run one side in this process and print its JSON figures (--out: the stage)")
+    parser.add_argument("--out", type=Path, help="the stage a --worker writes or opens")
     args = parser.parse_args(argv)
     count = args.lights or (10_000 if args.quick else 100_000)
     if args.worker:
