@@ -301,16 +301,24 @@ class _FlatLayout:
 @dataclass(slots=True)
 class _Type:
     spec: Sdf.PrimSpec
-    inherits: Sdf.PathListOp
-    typical: tuple          # the values the class holds for the typical attributes, in the lights' order
+    typical: tuple                          # the values the class holds for the typical attributes
+    template: Sdf.Path                      # a light of this type, in the layout's scratch layer
+    own: tuple[Sdf.AttributeSpec, ...]      # its own attributes, in the order of LightAttributes.own
     light_count: int = 0
 
 
 class _CompactLayout:
-    """Lights that inherit a class prim per distinct shared part, made when the first light of it comes."""
+    """Lights that inherit a class prim per distinct shared part, made when the first light of it comes.
+
+    A light is authored by setting its own values on a template light of its type (a ``def`` that inherits the type,
+    with the own attributes and nothing else) in a scratch layer, and copying that prim into place with one
+    ``Sdf.CopySpec``: the same specs as authoring them one by one, in a third less time, since most of the cost of
+    a light here is the Python-to-C++ calls that create its six specs.
+    """
 
     def __init__(self, layer: Sdf.Layer):
         self._layer = layer
+        self._scratch = Sdf.Layer.CreateAnonymous(".usda")
         self._root: Sdf.PrimSpec | None = None
         self._types: dict[bytes, _Type] = {}
         self._numbers: dict[str, int] = {}
@@ -326,12 +334,16 @@ class _CompactLayout:
         if kind is None:
             kind = self._types[key] = self._new_type(light, attributes)
         kind.light_count += 1
-        prim = Sdf.PrimSpec(chunk, name, Sdf.SpecifierDef)
-        prim.SetInfo("inheritPaths", kind.inherits)
-        author(prim, attributes.own)
+        for spec, (attribute, value) in zip(kind.own, attributes.own):
+            convert = attribute.to_usd
+            spec.default = value if convert is None else convert(value)
+        path = chunk.path.AppendChild(name)
+        Sdf.CopySpec(self._scratch, kind.template, self._layer, path)
         if attributes.typical:
-            author(prim, tuple(item for item, held in zip(attributes.typical, kind.typical)
-                               if not identical(item[1], held)))
+            differing = tuple(item for item, held in zip(attributes.typical, kind.typical)
+                              if not identical(item[1], held))
+            if differing:
+                author(self._layer.GetPrimAtPath(path), differing)
 
     def _new_type(self, light: Light, attributes: LightAttributes) -> _Type:
         if self._root is None:
@@ -343,8 +355,11 @@ class _CompactLayout:
         spec.SetInfo("apiSchemas", _schema_list(self._schemas, attributes.api_schemas))
         author(spec, attributes.shared)
         author(spec, attributes.typical)
-        return _Type(spec, Sdf.PathListOp.Create(prependedItems=[spec.path]),
-                     tuple(value for _, value in attributes.typical))
+        template = Sdf.PrimSpec(self._scratch, f"T{len(self._types)}", Sdf.SpecifierDef)
+        template.SetInfo("inheritPaths", Sdf.PathListOp.Create(prependedItems=[spec.path]))
+        own = tuple(Sdf.AttributeSpec(template, a.name, a.type_name, a.variability, a.custom)
+                    for a, _ in attributes.own)
+        return _Type(spec, tuple(value for _, value in attributes.typical), template.path, own)
 
     def finish(self) -> None:
         for kind in self._types.values():
