@@ -233,26 +233,27 @@ Values = tuple[tuple[Attribute, Any], ...]
 
 @dataclass(frozen=True, slots=True)
 class LightAttributes:
-    """Everything a light prim says, split as the module explains."""
+    """Everything a light prim says, split as the module explains. ``sections``: which of :data:`SECTIONS` applied
+    (bit i for section i), which with the prim type names every attribute the light has."""
     prim_type: str
     api_schemas: tuple[str, ...]
+    sections: int
     shared: Values
     own: Values
     typical: Values
 
     def type_key(self) -> bytes:
-        """Equal for two lights exactly when their prim type, schemas, shared values and the names of their typical
-        attributes are equal, value for value and type for type (see :func:`exact_bytes`)."""
-        return exact_bytes((self.prim_type, self.api_schemas, tuple((a.name, v) for a, v in self.shared),
-                            tuple(a.name for a, _ in self.typical)))
+        """Equal for two lights exactly when their prim type, schemas, attributes and shared values are equal,
+        value for value (see :func:`exact_bytes`)."""
+        return exact_bytes((self.prim_type, self.api_schemas, self.sections, [v for _, v in self.shared]))
 
 
 def exact_bytes(value: Any) -> bytes:
-    """Plain values (tuples, str, float, bool, int) as bytes that are equal exactly when the values are.
+    """Plain values (lists, tuples, str, float, bool, int) as bytes that are equal exactly when the values are.
 
-    Not the values themselves: Python's equality takes -0.0 for 0.0 and True for 1, and a class prim that held one
-    for the other would give a light a value that differs from the flat layout's. Pickled floats are their bits;
-    ``fast`` turns off the memo, whose back references depend on which objects are the same, not on their values.
+    Not the values themselves: Python's equality takes -0.0 for 0.0, and a class prim that held one for the other
+    would give a light a value that differs from the flat layout's. Pickled floats are their bits; ``fast`` turns off
+    the memo, whose back references depend on which objects are the same, not on their values.
     """
     buffer = io.BytesIO()
     pickler = pickle.Pickler(buffer, 5)
@@ -261,15 +262,21 @@ def exact_bytes(value: Any) -> bytes:
     return buffer.getvalue()
 
 
+_BITS = tuple(1 << number for number in range(len(SECTIONS)))
+
+
 def light_attributes(light: Light, where: Where) -> LightAttributes:
     """The prim type, applied schemas and attribute values of ``light`` (see the module)."""
+    sections = 0
     parts: tuple[list, list, list] = ([], [], [])
-    for applies, rows in SECTIONS:
+    for bit, (applies, rows) in zip(_BITS, SECTIONS):
         if applies(light, where):
+            sections |= bit
             for attribute, value_of in rows:
                 parts[attribute.part].append((attribute, value_of(light, where)))
     schemas = _DIRECTIONAL_SCHEMAS if light.lobe is not None else _OMNI_SCHEMAS
-    return LightAttributes("SphereLight", schemas, tuple(parts[SHARED]), tuple(parts[OWN]), tuple(parts[TYPICAL]))
+    return LightAttributes("SphereLight", schemas, sections, tuple(parts[SHARED]), tuple(parts[OWN]),
+                           tuple(parts[TYPICAL]))
 
 
 def in_table_order(attributes: LightAttributes) -> Values:

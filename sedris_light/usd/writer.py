@@ -323,6 +323,8 @@ class _CompactLayout:
         self._types: dict[bytes, _Type] = {}
         self._numbers: dict[str, int] = {}
         self._schemas: dict[tuple[str, ...], Sdf.TokenListOp] = {}
+        self._chunk: Sdf.PrimSpec | None = None
+        self._chunk_path = Sdf.Path.emptyPath
 
     @property
     def type_count(self) -> int:
@@ -337,7 +339,9 @@ class _CompactLayout:
         for spec, (attribute, value) in zip(kind.own, attributes.own):
             convert = attribute.to_usd
             spec.default = value if convert is None else convert(value)
-        path = chunk.path.AppendChild(name)
+        if chunk is not self._chunk:
+            self._chunk, self._chunk_path = chunk, chunk.path
+        path = self._chunk_path.AppendChild(name)
         Sdf.CopySpec(self._scratch, kind.template, self._layer, path)
         if attributes.typical:
             differing = tuple(item for item, held in zip(attributes.typical, kind.typical)
