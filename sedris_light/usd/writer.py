@@ -312,8 +312,7 @@ class _CompactLayout:
 
     A light is authored by setting its own values on a template light of its type (a ``def`` that inherits the type,
     with the own attributes and nothing else) in a scratch layer, and copying that prim into place with one
-    ``Sdf.CopySpec``: the same specs as authoring them one by one, in a third less time, since most of the cost of
-    a light here is the Python-to-C++ calls that create its six specs.
+    ``Sdf.CopySpec``: the same specs as creating them one by one from Python, in about a fifth less time.
     """
 
     def __init__(self, layer: Sdf.Layer):
