@@ -104,16 +104,34 @@ def _sample_source(spec: str, groups):
 
 # ------------------------------------------------------------------------------------------------------- import
 
+def _size(ctx, param, value):
+    from sedris_light.usd.sandbox import MIN_MEMORY_LIMIT, parse_size
+    try:
+        size = None if value is None else parse_size(value)
+    except ValueError as exc:
+        raise click.BadParameter(str(exc)) from None
+    if size is not None and size < MIN_MEMORY_LIMIT:
+        raise click.BadParameter("the reader needs at least 1 GiB (USD alone maps about 0.7 GiB)")
+    return size
+
+
 @click.command(name="import")
 @click.argument("stage")
 @click.option("-o", "--output", required=True, help="The transmittal to write: OUT.json or OUT.xml.")
-def import_(stage, output):
+@click.option("--max-lights", type=click.IntRange(min=1), metavar="N", help="Refuse a stage of more lights "
+              "(default 1,000,000).")
+@click.option("--memory-limit", callback=_size, metavar="SIZE", help="Memory the stage reader may use, e.g. 4G "
+              "(default 4 GiB).")
+@click.option("--cpu-limit", type=click.FloatRange(min=1), metavar="SECONDS", help="CPU time the stage reader "
+              "may use (default 300).")
+def import_(stage, output, max_lights, memory_limit, cpu_limit):
     """Read the lights of a stage that convert wrote back into a transmittal."""
     from sedris_light.api import write_tree
-    from sedris_light.usd import read_stage
+    from sedris_light.usd.sandbox import import_stage
     if not Path(stage).is_file():
         raise SedrisLightError(f"no such file: {stage}", path=stage)
-    write_tree(read_stage(stage), output)
+    limits = {"max_lights": max_lights, "memory_limit": memory_limit, "cpu_limit": cpu_limit}
+    write_tree(import_stage(stage, **{k: v for k, v in limits.items() if v is not None}), output)
     click.echo(f"wrote {output}", err=True)
     return 0
 

@@ -4,9 +4,24 @@ The result is the JSON form of SPEC 2 (a plain dict); the JSON and XML writers t
 ``sedris:`` attributes and the translations are read: they hold the exact light, while the UsdLux attributes are an
 approximation of it (float32 colour and intensity, a cone for the pyramid).
 
+This module reads in the calling process and trusts USD not to crash or run away on the file: for a file from
+anywhere use :func:`sedris_light.usd.sandbox.import_stage`, which runs this reader in a child process under memory
+and CPU limits and checks the result like any input.
+
+Values are read composed, through ``Usd.Stage``: a light may author every value itself (the flat layout) or inherit
+the values it shares with others from a ``class`` prim (the compact layout); both read the same. Where the lights
+are: ``/World/<group>/<chunk>/<light>``, a group being a child of ``/World`` with ``sedris:transmittal:srf`` and a
+light a grandchild of its group with ``sedris:class``. Every value is type-checked (a string where a double
+belongs, a vector of 2 or 4 components, NaN or infinity, a control character in an id, an unknown class): each is
+an :class:`~sedris_light.issues.Issue` whose pointer is the property's path (``/World/g/Lights_0000/L.sedris:class``),
+and any of them makes the read fail with :class:`UsdImportError` carrying them all. A stage that refers to other
+files (sublayers, references, payloads, value clips) is refused: import reads one self-contained file.
+
 What comes back, per light (one Point, in stage order):
 
 - ``id`` = ``sedris:sourceId`` (the Point's id, or its pointer when it had none: then the pointer becomes the id);
+  an id that an earlier light already has gets ``#2``, ``#3``... appended (the first free one, within the id
+  length limit);
 - ``Location_3D`` = the light's translation, plus its group's origin for GEOCENTRIC_3D (added in binary64; the
   writer picks origins for which this restores every coordinate bit for bit);
 - ``Light_Rendering_Properties`` with all six fields; a ``Pyramid_Directional_Light`` (with its ``Lobe_Data`` and
@@ -22,43 +37,347 @@ per group (:func:`read_stage_groups`).
 """
 from __future__ import annotations
 
+import json
+import math
 import os
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable, Iterator
 
-from pxr import Sdf, Tf
+from pxr import Gf, Sdf, Tf, Usd
 
-from .errors import UsdImportError, usd_reason
+from ..issues import Issue, make_issue
+from ..model import MAX_NAME_LENGTH
+from .errors import UsdImportError, shorten, usd_reason
+from .schema import SRFS
 from .writer import FORMAT, WORLD
 
 PALETTE_ID = "sedris_light_palette"
 PRIMARY = "Primary_Light_Rendering_Behaviour"
 SECONDARY = "Secondary_Light_Rendering_Behaviour"
+#: The stage suffixes import reads.
+SUFFIXES = (".usda", ".usdc", ".usd")
+#: Most lights a stage may hold (``max_lights``): counted before anything is built.
+DEFAULT_MAX_LIGHTS = 1_000_000
+#: Most issues kept for one stage; the rest are counted.
+MAX_ISSUES = 1000
 
 
-def read_stage(path: str | os.PathLike) -> dict[str, Any]:
+def read_stage(path: str | os.PathLike, *, max_lights: int = DEFAULT_MAX_LIGHTS) -> dict[str, Any]:
     """The lights of the stage at ``path`` as one transmittal dict (SPEC 2's JSON form).
 
-    With several groups (several input transmittals), their Points are concatenated in order, the name is their
-    names joined by ``+``, and an id that an earlier group already used gets ``#2``, ``#3``... appended.
+    With several groups (several input transmittals), their Points are concatenated in order and the name is their
+    names joined by ``+``. Raises :class:`UsdImportError` (with every bad value as ``issues``).
     """
-    groups = _read_groups(path)
-    if not groups:
-        raise UsdImportError(f"{path}: the stage holds no sedris-light group under /{WORLD}", path=str(path))
-    srfs = {g.srf for g in groups}
-    if len(srfs) > 1:  # write_stage never does this; a hand-edited stage might
-        raise UsdImportError(f"{path}: the stage mixes SRFs ({', '.join(sorted(srfs))})", path=str(path))
-    name = groups[0].name if len(groups) == 1 else "+".join(g.name for g in groups)
-    return _transmittal(name, groups[0].srf, [light for g in groups for light in g.lights])
+    plan = StageReader(path, max_lights=max_lights).merged()
+    return plan.tree()
 
 
-def read_stage_groups(path: str | os.PathLike) -> list[dict[str, Any]]:
+def read_stage_groups(path: str | os.PathLike, *, max_lights: int = DEFAULT_MAX_LIGHTS) -> list[dict[str, Any]]:
     """The lights of the stage at ``path`` as one transmittal dict per group, in stage order."""
-    return [_transmittal(g.name, g.srf, g.lights) for g in _read_groups(path)]
+    return [plan.tree() for plan in StageReader(path, max_lights=max_lights).per_group()]
 
 
-# -- reading the layer ---------------------------------------------------------------------------------------------
+# -- checked values --------------------------------------------------------------------------------------------------
+
+_VEC3 = (Gf.Vec3d, Gf.Vec3f, Gf.Vec3h)
+_VECTORS = {Gf.Vec2d: 2, Gf.Vec2f: 2, Gf.Vec2h: 2, Gf.Vec2i: 2, Gf.Vec3i: 3, Gf.Vec4d: 4, Gf.Vec4f: 4, Gf.Vec4h: 4,
+            Gf.Vec4i: 4, Gf.Quatd: 4, Gf.Quatf: 4, Gf.Quath: 4}
+# What an id or name cannot hold: what XML cannot hold and USD cannot store (as the JSON reader refuses them).
+_BAD_CHARACTER = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\ud800-\udfff\ufffe\uffff]")
+_EXPECTED = {"double": "a double", "bool": "a bool", "token": "a token", "string": "a string",
+             "vec3": "a 3-component vector"}
+
+
+def _describe(value: Any) -> str:
+    """What a value read from a stage is, for a message (quoting at most a few dozen characters of it)."""
+    kind = type(value)
+    if kind is str:
+        return f"the text {shorten(json.dumps(value), 40)}"
+    if kind is bool:
+        return f"the bool {value}"
+    if kind is int:
+        return f"the integer {shorten(str(value), 40)}"
+    if kind is float:
+        return f"the number {value!r}"
+    if kind in _VEC3:
+        return "a 3-component vector"
+    if kind in _VECTORS:
+        return f"a {_VECTORS[kind]}-component {'quaternion' if kind.__name__.startswith('Quat') else 'vector'}"
+    if hasattr(value, "__len__") and kind.__module__.startswith("pxr"):
+        try:
+            return f"an array of {len(value)} values"
+        except TypeError:
+            pass
+    return f"a value of type {shorten(kind.__name__, 40)}"
+
+
+class _Issues:
+    """The issues of one stage: kept up to :data:`MAX_ISSUES`, counted beyond."""
+
+    def __init__(self):
+        self.kept: list[Issue] = []
+        self.count = 0
+
+    def add(self, code: str, message: str, where: str) -> None:
+        self.count += 1
+        if len(self.kept) < MAX_ISSUES:
+            self.kept.append(make_issue(code, message, where))
+
+
+@dataclass(slots=True)
+class _Reading:
+    """Reads the attributes of one prim, type-checked; every problem goes to ``issues``."""
+    prim: Usd.Prim
+    issues: _Issues
+    stage_path: str
+    prim_path: str = ""
+    ok: bool = True
+
+    def __post_init__(self):
+        self.prim_path = self.prim.GetPath().pathString
+
+    def problem(self, code: str, name: str, message: str) -> None:
+        self.ok = False
+        self.issues.add(code, message, f"{self.prim_path}.{name}" if name else self.prim_path)
+
+    def raw(self, name: str) -> Any:
+        """The composed default value of attribute ``name``, or None when it has none (unauthored or blocked)."""
+        attribute = self.prim.GetAttribute(name)
+        if not attribute:
+            return None
+        try:
+            return attribute.Get()
+        except Tf.ErrorException as exc:
+            raise UsdImportError(f"{self.stage_path}: the stage could not be read: the value of "
+                                 f"{self.prim_path}.{name} is damaged ({usd_reason(exc)})", path=self.stage_path,
+                                 pointer=f"{self.prim_path}.{name}", code="file-unreadable") from None
+
+    def get(self, name: str, kind: str, fallback: Any = None, required: bool = False) -> Any:
+        value = self.raw(name)
+        if value is None:
+            if required:
+                self.problem("field-missing", name, f"{name} has no value")
+            return fallback
+        checked = _CHECKS[kind](value)
+        if checked is _WRONG_TYPE:
+            self.problem("field-type", name, f"{name} is {_describe(value)}, not {_EXPECTED[kind]}")
+            return fallback
+        if checked is _NOT_FINITE:
+            self.problem("field-range", name, f"{name} is not finite ({_describe_numbers(value)})")
+            return fallback
+        return checked
+
+    def text(self, name: str, kind: str, fallback: str, what: str) -> str:
+        """A string or token that becomes an id or a name: no character XML or USD cannot hold, not too long."""
+        value = self.get(name, kind, fallback)
+        if value is None:
+            return fallback
+        match = _BAD_CHARACTER.search(value)
+        if match:
+            self.problem("character-invalid", name, f"{name} holds U+{ord(match.group()):04X}, a character that "
+                         f"XML cannot hold and a {what} cannot have")
+        elif len(value) > MAX_NAME_LENGTH:
+            self.problem("limit-exceeded", name, f"{name} is {len(value)} characters long, over the limit of "
+                         f"{MAX_NAME_LENGTH} for a {what}")
+        elif not value and what == "id":
+            self.problem("object-invalid", name, f"{name} is empty; an id must be a non-empty string")
+        return value
+
+
+_WRONG_TYPE = object()
+_NOT_FINITE = object()
+
+
+def _double(value):
+    if type(value) is not float:
+        return _WRONG_TYPE
+    return value if math.isfinite(value) else _NOT_FINITE
+
+
+def _bool(value):
+    return value if type(value) is bool else _WRONG_TYPE
+
+
+def _string(value):
+    return value if type(value) is str else _WRONG_TYPE
+
+
+def _vec3(value):
+    if type(value) not in _VEC3:
+        return _WRONG_TYPE
+    x, y, z = float(value[0]), float(value[1]), float(value[2])
+    if not (math.isfinite(x) and math.isfinite(y) and math.isfinite(z)):
+        return _NOT_FINITE
+    return (x, y, z)
+
+
+_CHECKS: dict[str, Callable[[Any], Any]] = {"double": _double, "bool": _bool, "token": _string, "string": _string,
+                                            "vec3": _vec3}
+
+
+def _describe_numbers(value) -> str:
+    if type(value) is float:
+        return repr(value)
+    return "(" + ", ".join(repr(float(v)) for v in value) + ")"
+
+
+# -- the stage -----------------------------------------------------------------------------------------------------
+
+#: The directional classes import can build back, with the attributes each one requires beyond a light's own.
+_LRP = "Light_Rendering_Properties"
+_PYRAMID = "Pyramid_Directional_Light"
+_PYRAMID_FIELDS = (("sedris:pyramid:useFullIntensity", "bool"), ("sedris:pyramid:minimumColourIntensity", "double"),
+                   ("sedris:pyramid:invisibleBehind", "bool"), ("sedris:lobe:horizontalWidth", "double"),
+                   ("sedris:lobe:verticalWidth", "double"), ("sedris:lobe:lightDirection", "vec3"),
+                   ("sedris:lobe:verticalAxis", "vec3"))
+_CLASSES = {_LRP: (), _PYRAMID: _PYRAMID_FIELDS}
+#: DRM light classes the writer may come to export but this reader cannot build back yet.
+_NOT_SUPPORTED = ("Cone_Directional_Light", "Blend_Directional_Light")
+_LRP_FIELDS = (("sedris:lrp:displayType", "token", "SE_PTLTDISPTYP_RASTER"),
+               ("sedris:lrp:lightDiameter", "double", 0.0),
+               ("sedris:lrp:lightExtinguishingRange", "double", 0.0),
+               ("sedris:lrp:randomAreaLight", "bool", False),
+               ("sedris:lrp:activeLightValue", "bool", False),
+               ("sedris:lrp:candelaValue", "double", 0.0))
+_ORIGIN = (0.0, 0.0, 0.0)
+
+
+@dataclass(slots=True)
+class _Group:
+    prim_path: str
+    name: str
+    srf: str
+    origin: tuple[float, float, float]
+    lights: list[Usd.Prim] = field(default_factory=list)
+
+
+class StageReader:
+    """One stage opened for import: its groups and their light prims, found and counted, nothing built yet.
+
+    :meth:`merged` and :meth:`per_group` give the transmittals to build; each one's :meth:`Plan.objects` reads and
+    checks its lights one at a time, so that a caller can write them out without holding them all.
+    """
+
+    def __init__(self, path: str | os.PathLike, *, max_lights: int = DEFAULT_MAX_LIGHTS, name: str | None = None):
+        self.file = str(path)
+        #: How messages name the file (``name``, else ``path``).
+        self.path = str(path) if name is None else name
+        self.max_lights = max_lights
+        self.issues = _Issues()
+        self.light_count = 0
+        try:
+            self.stage = self._open()
+            self.groups = self._find_groups()
+        except Tf.ErrorException as exc:  # a failure past the open: metadata, composition, a prim's opinions
+            raise self.unreadable(usd_reason(exc)) from None
+        self.raise_issues()
+
+    def unreadable(self, reason: str) -> UsdImportError:
+        return UsdImportError(f"{self.path}: the stage could not be read: {reason}", path=self.path,
+                              code="file-unreadable")
+
+    def raise_issues(self) -> None:
+        if self.issues.kept:
+            first = self.issues.kept[0]
+            more = f" (and {self.issues.count - 1} more)" if self.issues.count > 1 else ""
+            raise UsdImportError(f"{self.path}: {first.pointer}: {first.message}{more}", path=self.path,
+                                 pointer=first.pointer, code=first.code, issues=self.issues.kept)
+
+    # -- opening
+
+    def _open(self) -> Usd.Stage:
+        path, file = self.path, Path(self.file)
+        if not file.is_file():
+            raise UsdImportError(f"{path}: no such file" if not file.exists() else f"{path}: not a regular file",
+                                 path=path, code="file-not-found" if not file.exists() else "file-unreadable")
+        if file.suffix.lower() not in SUFFIXES:
+            raise UsdImportError(f"{path}: not a USD stage (import reads {', '.join(SUFFIXES)} files)", path=path,
+                                 code="format-unknown")
+        try:
+            # OpenAsAnonymous, not FindOrOpen: a layer cached by an earlier call would hide a rewritten file.
+            layer = Sdf.Layer.OpenAsAnonymous(self.file)
+        except Tf.ErrorException as exc:
+            raise UsdImportError(f"{path}: not a readable USD file ({usd_reason(exc)})", path=path,
+                                 code="file-unreadable") from None
+        if layer is None:
+            raise UsdImportError(f"{path}: not a readable USD file", path=path, code="file-unreadable")
+        data = layer.customLayerData.get("sedris_light")
+        if not isinstance(data, dict) or data.get("format") != FORMAT:
+            raise UsdImportError(f"{path}: not a stage written by sedris-light (customLayerData has no "
+                                 f"sedris_light format {FORMAT!r})", path=path, code="format-invalid")
+        # Only this one file: a sublayer, reference or payload could name any file (a device, a FIFO, a file the
+        # user never meant to read); an internal arc (an empty asset path) stays within the layer.
+        others = sorted({asset for asset in layer.GetCompositionAssetDependencies() if asset})
+        if others:
+            listed = ", ".join(shorten(a, 60) for a in others[:3]) + (", …" if len(others) > 3 else "")
+            raise UsdImportError(f"{path}: the stage refers to other files ({listed}); import reads one "
+                                 "self-contained stage", path=path, code="file-unreadable")
+        return Usd.Stage.Open(layer, Usd.Stage.LoadNone)
+
+    def _refuse_clips(self, prim: Usd.Prim) -> None:
+        if prim.HasAuthoredMetadata("clips") or prim.HasAuthoredMetadata("clipSets"):
+            raise UsdImportError(f"{self.path}: {prim.GetPath()} has value clips (values in other files); import "
+                                 "reads one self-contained stage", path=self.path, pointer=str(prim.GetPath()),
+                                 code="file-unreadable")
+
+    # -- finding the lights
+
+    def _find_groups(self) -> list[_Group]:
+        world = self.stage.GetPrimAtPath(f"/{WORLD}")
+        if not world:
+            raise UsdImportError(f"{self.path}: the stage has no /{WORLD} prim", path=self.path,
+                                 code="format-invalid")
+        self._refuse_clips(world)
+        groups = []
+        for group_prim in world.GetChildren():
+            if not group_prim.HasAttribute("sedris:transmittal:srf"):
+                continue
+            self._refuse_clips(group_prim)
+            reading = _Reading(group_prim, self.issues, self.path)
+            srf = reading.get("sedris:transmittal:srf", "token", required=True)
+            if srf is not None and srf not in SRFS:
+                reading.problem("srf-invalid", "sedris:transmittal:srf",
+                                f"sedris:transmittal:srf is {shorten(json.dumps(srf), 60)}; it must be "
+                                f"{' or '.join(SRFS)}")
+            name = reading.text("sedris:transmittal:name", "string", group_prim.GetName(), "name")
+            origin = reading.get("xformOp:translate", "vec3", _ORIGIN)
+            group = _Group(reading.prim_path, name, srf or SRFS[0], origin)
+            for chunk in group_prim.GetChildren():
+                self._refuse_clips(chunk)
+                # Counted by name before any prim object is made: a few kB of stage can compose millions of prims.
+                self.light_count += len(chunk.GetChildrenNames())
+                if self.light_count > self.max_lights:
+                    raise UsdImportError(
+                        f"{self.path}: the stage holds more than {self.max_lights:,} lights, the limit (raise it "
+                        "with --max-lights)", path=self.path, code="limit-exceeded")
+                for light in chunk.GetChildren():
+                    if light.HasAttribute("sedris:class"):
+                        group.lights.append(light)
+            groups.append(group)
+        self.light_count = sum(len(g.lights) for g in groups)
+        if not groups:
+            raise UsdImportError(f"{self.path}: the stage holds no sedris-light group under /{WORLD}",
+                                 path=self.path, code="format-invalid")
+        return groups
+
+    # -- what to build
+
+    def merged(self) -> "Plan":
+        groups = self.groups
+        srfs = {g.srf for g in groups}
+        if len(srfs) > 1:  # write_stage never does this; a hand-edited stage might
+            raise UsdImportError(f"{self.path}: the stage mixes SRFs ({', '.join(sorted(srfs))})", path=self.path,
+                                 code="srf-invalid")
+        name = groups[0].name if len(groups) == 1 else "+".join(g.name for g in groups)
+        if len(name) > MAX_NAME_LENGTH:
+            name = name[:MAX_NAME_LENGTH - 1] + "\u2026"
+        return Plan(self, name, groups[0].srf, groups)
+
+    def per_group(self) -> list["Plan"]:
+        return [Plan(self, g.name, g.srf, [g]) for g in self.groups]
+
 
 @dataclass(slots=True)
 class _Colour:
@@ -66,108 +385,122 @@ class _Colour:
     full_intensity: float
 
 
-@dataclass(slots=True)
-class _Light:
-    source_id: str
-    position: tuple[float, float, float]
-    directional_class: str
-    values: dict[str, Any]
-    primary: _Colour
-    secondary: _Colour | None
+class Plan:
+    """One transmittal to build from some groups of a stage."""
 
+    def __init__(self, reader: StageReader, name: str, srf: str, groups: list[_Group]):
+        self.reader = reader
+        self.name = name
+        self.srf = srf
+        self.groups = groups
+        #: For each object of :meth:`objects`, in order: the prim it came from ("" for the palette).
+        self.prims: list[str] = []
+        #: For each palette entry: the property of the first light that used it.
+        self.palette_sources: list[str] = []
 
-@dataclass(slots=True)
-class _Group:
-    name: str
-    srf: str
-    lights: list[_Light] = field(default_factory=list)
+    def header(self) -> dict[str, Any]:
+        return {"format": FORMAT, "name": self.name, "srf": self.srf}
 
+    def tree(self) -> dict[str, Any]:
+        return {**self.header(), "objects": list(self.objects())}
 
-def _open(path: str | os.PathLike) -> Sdf.Layer:
-    if not Path(path).is_file():
-        raise UsdImportError(f"{path}: no such file", path=str(path), code="file-not-found")
-    try:
-        # OpenAsAnonymous, not FindOrOpen: a layer cached by an earlier call would hide a rewritten file.
-        layer = Sdf.Layer.OpenAsAnonymous(str(path))
-    except Tf.ErrorException as exc:
-        raise UsdImportError(f"{path}: not a readable USD file ({usd_reason(exc)})", path=str(path)) from None
-    if layer is None:
-        raise UsdImportError(f"{path}: not a readable USD file", path=str(path))
-    return layer
+    def objects(self) -> Iterator[dict[str, Any]]:
+        """The Points, then the palette when one is used; raises :class:`UsdImportError` at the end (after the last
+        object) when any value of the stage is bad."""
+        reader = self.reader
+        self.prims = []
+        self.palette_sources = []
+        try:
+            ids = self._ids()
+            reader.raise_issues()
+            palette_id = PALETTE_ID
+            taken = set(ids)
+            n = 2
+            while palette_id in taken:
+                palette_id = f"{PALETTE_ID}_{n}"
+                n += 1
+            palette = _Palette(palette_id)
+            index = 0
+            for group in self.groups:
+                for prim in group.lights:
+                    point = self._point(prim, group, ids[index], palette)
+                    index += 1
+                    if point is not None:
+                        self.prims.append(str(prim.GetPath()))
+                        yield point
+            reader.raise_issues()
+            if palette.entries:
+                self.prims.append("")
+                self.palette_sources = palette.sources
+                yield palette.table_group()
+        except Tf.ErrorException as exc:
+            raise reader.unreadable(usd_reason(exc)) from None
 
+    def _ids(self) -> list[str]:
+        """Every light's id, made unique: a repeat gets ``#n`` appended, the first n that no light has."""
+        issues = self.reader.issues
+        ids = []
+        for group in self.groups:
+            for prim in group.lights:
+                reading = _Reading(prim, issues, self.reader.path)
+                ids.append(reading.text("sedris:sourceId", "string", prim.GetName(), "id"))
+        taken = set(ids)
+        seen: set[str] = set()
+        next_suffix: dict[str, int] = {}
+        for i, ident in enumerate(ids):
+            if ident not in seen:
+                seen.add(ident)
+                continue
+            n = next_suffix.get(ident, 2)
+            while True:
+                suffix = f"#{n}"
+                candidate = ident[:MAX_NAME_LENGTH - len(suffix)] + suffix
+                n += 1
+                if candidate not in taken:
+                    break
+            next_suffix[ident] = n
+            taken.add(candidate)
+            seen.add(candidate)
+            ids[i] = candidate
+        return ids
 
-def _read_groups(path: str | os.PathLike) -> list[_Group]:
-    layer = _open(path)
-    data = layer.customLayerData.get("sedris_light")
-    if not isinstance(data, dict) or data.get("format") != FORMAT:
-        raise UsdImportError(f"{path}: not a stage written by sedris-light (customLayerData has no "
-                             f"sedris_light format {FORMAT!r})", path=str(path))
-    world = layer.GetPrimAtPath(f"/{WORLD}")
-    if world is None:
-        raise UsdImportError(f"{path}: the stage has no /{WORLD} prim", path=str(path))
-    groups = []
-    for group_prim in world.nameChildren:
-        attributes = group_prim.attributes
-        if "sedris:transmittal:srf" not in attributes:
-            continue
-        group = _Group(name=_value(attributes, "sedris:transmittal:name", group_prim.name),
-                       srf=_value(attributes, "sedris:transmittal:srf"))
-        origin = _vec3(_value(attributes, "xformOp:translate", (0.0, 0.0, 0.0)))
-        for chunk in group_prim.nameChildren:
-            for light_prim in chunk.nameChildren:
-                if "sedris:class" in light_prim.attributes:
-                    group.lights.append(_read_light(light_prim, origin, path))
-        groups.append(group)
-    return groups
-
-
-def _value(attributes, name: str, fallback: Any = None) -> Any:
-    spec = attributes.get(name)
-    if spec is None:
-        return fallback
-    value = spec.default
-    return fallback if value is None else value
-
-
-def _vec3(value) -> tuple[float, float, float]:
-    return (float(value[0]), float(value[1]), float(value[2]))
-
-
-def _read_light(prim: Sdf.PrimSpec, origin: tuple[float, float, float], path) -> _Light:
-    attributes = prim.attributes
-
-    def required(name: str):
-        value = _value(attributes, name)
-        if value is None:
-            raise UsdImportError(f"{path}: light {prim.path} has no {name}", path=str(path), pointer=str(prim.path))
-        return value
-
-    local = _vec3(_value(attributes, "xformOp:translate", (0.0, 0.0, 0.0)))
-    position = (origin[0] + local[0], origin[1] + local[1], origin[2] + local[2])
-    values = {name: _value(attributes, name) for name in _LRP_FIELDS}
-    directional_class = required("sedris:class")
-    if directional_class == "Pyramid_Directional_Light":
-        for name in _PYRAMID_FIELDS:
-            values[name] = required(name)
-    secondary = None
-    if "sedris:secondary:colour" in attributes:
-        secondary = _Colour(_vec3(required("sedris:secondary:colour")),
-                            float(required("sedris:secondary:fullIntensity")))
-    return _Light(source_id=str(_value(attributes, "sedris:sourceId", prim.name)), position=position,
-                  directional_class=str(directional_class), values=values,
-                  primary=_Colour(_vec3(required("sedris:primary:colour")),
-                                  float(required("sedris:primary:fullIntensity"))),
-                  secondary=secondary)
-
-
-_LRP_FIELDS = ("sedris:lrp:displayType", "sedris:lrp:lightDiameter", "sedris:lrp:lightExtinguishingRange",
-               "sedris:lrp:randomAreaLight", "sedris:lrp:activeLightValue", "sedris:lrp:candelaValue")
-_PYRAMID_FIELDS = ("sedris:pyramid:useFullIntensity", "sedris:pyramid:minimumColourIntensity",
-                   "sedris:pyramid:invisibleBehind", "sedris:lobe:horizontalWidth", "sedris:lobe:verticalWidth",
-                   "sedris:lobe:lightDirection", "sedris:lobe:verticalAxis")
-_LRP_DEFAULTS = {"sedris:lrp:displayType": "SE_PTLTDISPTYP_RASTER", "sedris:lrp:lightDiameter": 0.0,
-                 "sedris:lrp:lightExtinguishingRange": 0.0, "sedris:lrp:randomAreaLight": False,
-                 "sedris:lrp:activeLightValue": False, "sedris:lrp:candelaValue": 0.0}
+    def _point(self, prim: Usd.Prim, group: _Group, point_id: str, palette: "_Palette") -> dict[str, Any] | None:
+        reader = self.reader
+        reader._refuse_clips(prim)
+        r = _Reading(prim, reader.issues, reader.path)
+        directional_class = r.get("sedris:class", "token", required=True)
+        if directional_class is not None and directional_class not in _CLASSES:
+            shown = shorten(json.dumps(directional_class), 60)
+            if directional_class in _NOT_SUPPORTED:
+                r.problem("class-not-supported", "sedris:class", f"sedris:class is {shown}, which import cannot "
+                          "read back yet")
+            else:
+                r.problem("class-unknown", "sedris:class", f"sedris:class is {shown}; it must be one of "
+                          f"{', '.join(sorted(_CLASSES))}")
+        ox, oy, oz = group.origin
+        x, y, z = r.get("xformOp:translate", "vec3", _ORIGIN)
+        position = (ox + x, oy + y, oz + z)
+        if not all(map(math.isfinite, position)):
+            r.problem("field-range", "xformOp:translate", "xformOp:translate plus the group's origin is not finite")
+        primary = _Colour(r.get("sedris:primary:colour", "vec3", required=True),
+                          r.get("sedris:primary:fullIntensity", "double", required=True))
+        secondary = None
+        if prim.HasAttribute("sedris:secondary:colour") or prim.HasAttribute("sedris:secondary:fullIntensity"):
+            rgb = r.raw("sedris:secondary:colour")
+            intensity = r.raw("sedris:secondary:fullIntensity")
+            if rgb is not None or intensity is not None:  # both unset (a schema's declaration only): none
+                secondary = _Colour(r.get("sedris:secondary:colour", "vec3", required=True),
+                                    r.get("sedris:secondary:fullIntensity", "double", required=True))
+        lrp = {name: r.get(name, kind, fallback) for name, kind, fallback in _LRP_FIELDS}
+        directional = {name: r.get(name, kind, required=True) for name, kind in _CLASSES.get(directional_class, ())}
+        if not r.ok:
+            return None
+        components = [{"class": "Location_3D", "fields": {"coordinates": list(position)}},
+                      _lrp(lrp, directional_class, directional),
+                      palette.colour(primary, PRIMARY, f"{r.prim_path}.sedris:primary:colour")]
+        if secondary is not None:
+            components.append(palette.colour(secondary, SECONDARY, f"{r.prim_path}.sedris:secondary:colour"))
+        return {"class": "Point", "id": point_id, "components": components}
 
 
 # -- building the transmittal --------------------------------------------------------------------------------------
@@ -175,17 +508,28 @@ _LRP_DEFAULTS = {"sedris:lrp:displayType": "SE_PTLTDISPTYP_RASTER", "sedris:lrp:
 class _Palette:
     """The generated Colour_Table_Group: each distinct RGB once, indices 1-based in order of first use."""
 
-    def __init__(self):
-        self.index_of: dict[tuple[float, float, float], int] = {}
+    def __init__(self, palette_id: str):
+        self.palette_id = palette_id
+        self.entries: dict[tuple[float, float, float], int] = {}
+        self.sources: list[str] = []
 
-    def index(self, rgb: tuple[float, float, float]) -> int:
-        return self.index_of.setdefault(rgb, len(self.index_of) + 1)
+    def colour(self, colour: _Colour, mapping: str, source: str) -> dict[str, Any]:
+        if colour.full_intensity == 1.0:
+            return {"class": "Inline_Colour", "fields": {"colour_mapping": [mapping]},
+                    "components": [_primitive_colour(colour.rgb)]}
+        index = self.entries.get(colour.rgb)
+        if index is None:
+            index = self.entries[colour.rgb] = len(self.entries) + 1
+            self.sources.append(source)
+        return {"class": "Colour_Index", "associations": [self.palette_id],
+                "fields": {"colour_mapping": [mapping], "index": index,
+                           "intensity_level": colour.full_intensity}}
 
-    def table_group(self, palette_id: str) -> dict[str, Any]:
-        return {"class": "Colour_Table_Group", "id": palette_id,
-                "fields": {"primary_table_index": 1, "table_size": len(self.index_of)},
+    def table_group(self) -> dict[str, Any]:
+        return {"class": "Colour_Table_Group", "id": self.palette_id,
+                "fields": {"primary_table_index": 1, "table_size": len(self.entries)},
                 "components": [{"class": "Colour_Table",
-                                "components": [_primitive_colour(rgb) for rgb in self.index_of]}]}
+                                "components": [_primitive_colour(rgb) for rgb in self.entries]}]}
 
 
 def _primitive_colour(rgb: tuple[float, float, float]) -> dict[str, Any]:
@@ -194,70 +538,97 @@ def _primitive_colour(rgb: tuple[float, float, float]) -> dict[str, Any]:
          "fields": {"colour_model": "SE_COLRMOD_RGB", "red": rgb[0], "green": rgb[1], "blue": rgb[2]}}]}
 
 
-def _colour(colour: _Colour, mapping: str, palette: _Palette, palette_id: str) -> dict[str, Any]:
-    if colour.full_intensity == 1.0:
-        return {"class": "Inline_Colour", "fields": {"colour_mapping": [mapping]},
-                "components": [_primitive_colour(colour.rgb)]}
-    return {"class": "Colour_Index", "associations": [palette_id],
-            "fields": {"colour_mapping": [mapping], "index": palette.index(colour.rgb),
-                       "intensity_level": colour.full_intensity}}
-
-
-def _lrp(light: _Light) -> dict[str, Any]:
-    v = {name: (light.values[name] if light.values[name] is not None else _LRP_DEFAULTS[name])
-         for name in _LRP_FIELDS}
+def _lrp(v: dict[str, Any], directional_class: str, d: dict[str, Any]) -> dict[str, Any]:
     lrp: dict[str, Any] = {"class": "Light_Rendering_Properties", "fields": {
-        "display_type": str(v["sedris:lrp:displayType"]),
-        "light_diameter": float(v["sedris:lrp:lightDiameter"]),
-        "light_extinguishing_range": float(v["sedris:lrp:lightExtinguishingRange"]),
-        "random_area_light": bool(v["sedris:lrp:randomAreaLight"]),
-        "active_light_value": bool(v["sedris:lrp:activeLightValue"]),
-        "candela_value": float(v["sedris:lrp:candelaValue"]),
+        "display_type": v["sedris:lrp:displayType"],
+        "light_diameter": v["sedris:lrp:lightDiameter"],
+        "light_extinguishing_range": v["sedris:lrp:lightExtinguishingRange"],
+        "random_area_light": v["sedris:lrp:randomAreaLight"],
+        "active_light_value": v["sedris:lrp:activeLightValue"],
+        "candela_value": v["sedris:lrp:candelaValue"],
     }}
-    if light.directional_class == "Pyramid_Directional_Light":
-        values = light.values
+    if directional_class == _PYRAMID:
         lrp["components"] = [{
             "class": "Pyramid_Directional_Light",
-            "fields": {"use_full_intensity": bool(values["sedris:pyramid:useFullIntensity"]),
-                       "minimum_colour_intensity": float(values["sedris:pyramid:minimumColourIntensity"]),
-                       "invisible_behind": bool(values["sedris:pyramid:invisibleBehind"])},
+            "fields": {"use_full_intensity": d["sedris:pyramid:useFullIntensity"],
+                       "minimum_colour_intensity": d["sedris:pyramid:minimumColourIntensity"],
+                       "invisible_behind": d["sedris:pyramid:invisibleBehind"]},
             "components": [{
                 "class": "Lobe_Data",
-                "fields": {"horizontal_width": float(values["sedris:lobe:horizontalWidth"]),
-                           "vertical_width": float(values["sedris:lobe:verticalWidth"])},
+                "fields": {"horizontal_width": d["sedris:lobe:horizontalWidth"],
+                           "vertical_width": d["sedris:lobe:verticalWidth"]},
                 "components": [
                     {"class": "Reference_Vector", "fields": {
                         "vector_type": "SE_REFVEC_LIGHT_DIRECTION",
-                        "unit_vector": list(_vec3(values["sedris:lobe:lightDirection"]))}},
+                        "unit_vector": list(d["sedris:lobe:lightDirection"])}},
                     {"class": "Reference_Vector", "fields": {
                         "vector_type": "SE_REFVEC_VERTICAL_AXIS",
-                        "unit_vector": list(_vec3(values["sedris:lobe:verticalAxis"]))}},
+                        "unit_vector": list(d["sedris:lobe:verticalAxis"])}},
                 ]}]}]
     return lrp
 
 
-def _transmittal(name: str, srf: str, lights: list[_Light]) -> dict[str, Any]:
-    taken_ids = {light.source_id for light in lights}
-    palette_id = PALETTE_ID
-    n = 2
-    while palette_id in taken_ids:
-        palette_id = f"{PALETTE_ID}_{n}"
-        n += 1
-    palette = _Palette()
-    objects: list[dict[str, Any]] = []
-    used_ids: dict[str, int] = {}
-    for light in lights:
-        point_id = light.source_id
-        if point_id in used_ids:  # only across groups of one stage: ids are unique within a transmittal
-            used_ids[point_id] += 1
-            point_id = f"{point_id}#{used_ids[light.source_id]}"
+#: Where a field of the built tree comes from, for locating the checker's issues on the stage:
+#: (class, field) -> attribute; colours are resolved by their mapping (see :func:`stage_property`).
+_ATTRIBUTE_OF_FIELD = {
+    ("Point", "id"): "sedris:sourceId",
+    ("Location_3D", "coordinates"): "xformOp:translate",
+    ("Light_Rendering_Properties", "display_type"): "sedris:lrp:displayType",
+    ("Light_Rendering_Properties", "light_diameter"): "sedris:lrp:lightDiameter",
+    ("Light_Rendering_Properties", "light_extinguishing_range"): "sedris:lrp:lightExtinguishingRange",
+    ("Light_Rendering_Properties", "random_area_light"): "sedris:lrp:randomAreaLight",
+    ("Light_Rendering_Properties", "active_light_value"): "sedris:lrp:activeLightValue",
+    ("Light_Rendering_Properties", "candela_value"): "sedris:lrp:candelaValue",
+    ("Pyramid_Directional_Light", "use_full_intensity"): "sedris:pyramid:useFullIntensity",
+    ("Pyramid_Directional_Light", "minimum_colour_intensity"): "sedris:pyramid:minimumColourIntensity",
+    ("Pyramid_Directional_Light", "invisible_behind"): "sedris:pyramid:invisibleBehind",
+    ("Lobe_Data", "horizontal_width"): "sedris:lobe:horizontalWidth",
+    ("Lobe_Data", "vertical_width"): "sedris:lobe:verticalWidth",
+}
+
+
+def stage_property(tree: dict, pointer: str, prims: list[str], palette_sources: list[str]) -> str | None:
+    """The stage property (``/World/g/Lights_0000/L.sedris:lobe:verticalWidth``) that the tree's ``pointer`` was
+    built from, the prim when no one attribute is, or None when the pointer is not within an object.
+
+    ``prims`` and ``palette_sources`` are :attr:`Plan.prims` and :attr:`Plan.palette_sources` of the build.
+    """
+    from ..issues import pointer_tokens
+    tokens = pointer_tokens(pointer)
+    if len(tokens) < 2 or tokens[0] != "objects" or not tokens[1].isdigit() or int(tokens[1]) >= len(prims):
+        return None
+    prim = prims[int(tokens[1])]
+    if not prim:  # the palette: /objects/P/components/0/components/K/... is entry K, first used by a light
+        entry = tokens[5] if len(tokens) > 5 and tokens[2:5] == ["components", "0", "components"] else ""
+        return palette_sources[int(entry)] if entry.isdigit() and int(entry) < len(palette_sources) else None
+    node: Any = tree["objects"][int(tokens[1])]
+    owners = [node]  # the objects along the pointer, outermost first
+    rest = tokens[2:]
+    for position, token in enumerate(rest):
+        if token == "fields" and isinstance(node, dict) and position + 1 < len(rest):
+            return _property_of_field(prim, owners, rest[position + 1])
+        if isinstance(node, list) and token.isdigit() and int(token) < len(node):
+            node = node[int(token)]
+        elif isinstance(node, dict) and token in node:
+            node = node[token]
         else:
-            used_ids[point_id] = 1
-        components = [{"class": "Location_3D", "fields": {"coordinates": list(light.position)}}, _lrp(light),
-                      _colour(light.primary, PRIMARY, palette, palette_id)]
-        if light.secondary is not None:
-            components.append(_colour(light.secondary, SECONDARY, palette, palette_id))
-        objects.append({"class": "Point", "id": point_id, "components": components})
-    if palette.index_of:
-        objects.append(palette.table_group(palette_id))
-    return {"format": FORMAT, "name": name, "srf": srf, "objects": objects}
+            break
+        if isinstance(node, dict) and "class" in node:
+            owners.append(node)
+    return prim
+
+
+def _property_of_field(prim: str, owners: list[dict], name: str) -> str:
+    owner = owners[-1]
+    cls = owner.get("class")
+    attribute = _ATTRIBUTE_OF_FIELD.get((cls, name))
+    if attribute is None and cls == "Reference_Vector":
+        vector_type = owner.get("fields", {}).get("vector_type")
+        attribute = {"SE_REFVEC_LIGHT_DIRECTION": "sedris:lobe:lightDirection",
+                     "SE_REFVEC_VERTICAL_AXIS": "sedris:lobe:verticalAxis"}.get(vector_type)
+    if attribute is None:
+        colour = next((o for o in owners if o.get("class") in ("Inline_Colour", "Colour_Index")), None)
+        if colour is not None:
+            which = "secondary" if colour.get("fields", {}).get("colour_mapping") == [SECONDARY] else "primary"
+            attribute = f"sedris:{which}:fullIntensity" if name == "intensity_level" else f"sedris:{which}:colour"
+    return f"{prim}.{attribute}" if attribute else prim

@@ -1,0 +1,465 @@
+"""Import a stage from anywhere: the reader runs in a child process under limits, the result is checked as any input.
+
+USD's readers are C++ that trusts its input more than an importer can: a damaged ``.usdc`` or a ``.usda`` nested some
+ten thousand levels deep crashes them (SIGSEGV, the whole process gone, no Python exception), a few kB of file can
+make them allocate tens of GB, and a stage that composes millions of prims from a few lines can run for minutes.
+So :func:`import_stage` reads in a child (``python -m sedris_light.usd.sandbox``), which
+
+- caps its own address space (``RLIMIT_AS``, ``memory_limit``) and CPU time (``RLIMIT_CPU``, ``cpu_limit``), and
+  makes no core dump;
+- keeps USD's diagnostics to itself (its stderr, and its stdout, go to a file the parent reads: a count and the
+  first few, cleaned of C++ names and USD's source paths, shortened);
+- returns plain data only: the transmittal as JSON text, then one line of status (the prim each object came from,
+  or the error with its issues) on a pipe.
+
+Whatever happens to the child (a crash, a limit, a hang, an exception) comes back as one
+:class:`~sedris_light.usd.errors.UsdImportError` ``"<file>: the stage could not be read: <why>"``. A tree that does
+come back goes through :func:`sedris_light.api.check_bytes`, the checker of every input, and its issues are located
+on the stage (prim path and attribute) before anything is returned: what import writes validates.
+"""
+from __future__ import annotations
+
+import contextlib
+import json
+import math
+import os
+import re
+import resource
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import traceback
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from ..issues import Issue, make_issue
+from .errors import UsdImportError, clean_usd_text, shorten, split_diagnostics
+from .reader import DEFAULT_MAX_LIGHTS, SUFFIXES, stage_property
+
+#: Address space of the reading process (``memory_limit``, bytes): USD itself maps about 0.7 GiB.
+DEFAULT_MEMORY_LIMIT = 4 << 30
+#: Below this USD cannot even start (it dies with SIGSEGV while loading).
+MIN_MEMORY_LIMIT = 1 << 30
+#: CPU time of the reading process (``cpu_limit``, seconds): a million-light stage needs about a third of it.
+DEFAULT_CPU_LIMIT = 300.0
+#: Bytes of USD's diagnostics the child may write (``RLIMIT_FSIZE``): thousands of lines, not gigabytes.
+DIAGNOSTICS_BYTES = 16 << 20
+#: USD's diagnostics quoted in an error message, and how much of each.
+QUOTED_DIAGNOSTICS = 2
+QUOTED_LENGTH = 120
+
+_READY = b"R\n"
+_MEMORY_STATUS = b'\n{"status": "memory"}\n'
+
+
+@dataclass
+class ImportedStage:
+    """What :func:`read_stage_sandboxed` gives: the checked ``tree``, and what USD said while reading (its
+    diagnostics, cleaned: ``usd_messages`` the first few, ``usd_message_count`` how many in all)."""
+    tree: dict[str, Any]
+    light_count: int
+    usd_messages: list[str] = field(default_factory=list)
+    usd_message_count: int = 0
+
+
+def import_stage(path: str | os.PathLike, *, max_lights: int = DEFAULT_MAX_LIGHTS,
+                 memory_limit: int = DEFAULT_MEMORY_LIMIT, cpu_limit: float = DEFAULT_CPU_LIMIT) -> dict[str, Any]:
+    """The lights of the stage at ``path`` as one transmittal (SPEC 2's JSON form), read safely from any file.
+
+    ``max_lights``: a stage of more lights is refused (counted before anything is built). ``memory_limit``: the
+    reader's address space in bytes (at least :data:`MIN_MEMORY_LIMIT`). ``cpu_limit``: its CPU time in seconds.
+    Raises :class:`~sedris_light.usd.errors.UsdImportError` for anything wrong with the file.
+    """
+    return read_stage_sandboxed(path, max_lights=max_lights, memory_limit=memory_limit, cpu_limit=cpu_limit).tree
+
+
+def read_stage_sandboxed(path: str | os.PathLike, *, max_lights: int = DEFAULT_MAX_LIGHTS,
+                         memory_limit: int = DEFAULT_MEMORY_LIMIT, cpu_limit: float = DEFAULT_CPU_LIMIT,
+                         sandbox: "WarmSandbox | None" = None) -> ImportedStage:
+    """:func:`import_stage`, with what USD said while reading; ``sandbox``: a :class:`WarmSandbox` to read in
+    (else a new process is started for this one stage)."""
+    if not (isinstance(max_lights, int) and max_lights >= 1):
+        raise ValueError(f"max_lights must be a positive integer, not {max_lights!r}")
+    if not (isinstance(memory_limit, int) and memory_limit >= MIN_MEMORY_LIMIT):
+        raise ValueError(f"memory_limit must be at least {format_size(MIN_MEMORY_LIMIT)}, not {memory_limit!r}")
+    if not (isinstance(cpu_limit, (int, float)) and math.isfinite(cpu_limit) and cpu_limit >= 1):
+        raise ValueError(f"cpu_limit must be at least 1 second, not {cpu_limit!r}")
+    name = str(path)
+    # Refused here without a child: the common mistakes, and what must never reach USD (a FIFO would block it).
+    target = Path(path)
+    if not target.exists():
+        raise UsdImportError(f"{name}: no such file", path=name, code="file-not-found")
+    if not target.is_file():
+        raise UsdImportError(f"{name}: not a regular file", path=name, code="file-unreadable")
+    if target.suffix.lower() not in SUFFIXES:
+        raise UsdImportError(f"{name}: not a USD stage (import reads {', '.join(SUFFIXES)} files)", path=name,
+                             code="format-unknown")
+    request = {"path": os.path.abspath(path), "name": name, "max_lights": max_lights, "memory_limit": memory_limit,
+               "cpu_limit": cpu_limit}
+    child = (sandbox or _spawn)(request)
+    status = child.status
+    if status.get("status") != "ok":
+        raise _error_of(status, name, child, memory_limit, cpu_limit)
+    return _checked(child.tree_bytes, name, status, child)
+
+
+# -- the parent's side ---------------------------------------------------------------------------------------------
+
+@dataclass
+class _Child:
+    """What came back from one child: its exit status and output, parsed."""
+    returncode: int
+    started: bool
+    tree_bytes: bytes
+    status: dict[str, Any]
+    messages: list[str]
+    message_count: int
+    timed_out: bool = False
+
+
+def _wall_time(request: dict[str, Any]) -> float:
+    # Past the CPU limit the kernel stops the child; this is for a child that waits instead (it should not).
+    return 60.0 + 4.0 * request["cpu_limit"]
+
+
+def _spawn(request: dict[str, Any]) -> _Child:
+    """Read in a new process: ``python -m sedris_light.usd.sandbox REQUEST`` (-P: nothing imported from the
+    current folder)."""
+    command = [sys.executable, "-P", "-m", "sedris_light.usd.sandbox", json.dumps(request)]
+    timed_out = False
+    with tempfile.TemporaryFile(prefix="sedris-light-usd-") as diagnostics:
+        process = subprocess.Popen(command, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=diagnostics)
+        try:
+            out, _ = process.communicate(timeout=_wall_time(request))
+        except subprocess.TimeoutExpired:
+            process.kill()
+            out, _ = process.communicate()
+            timed_out = True
+        except BaseException:  # Ctrl-C, SIGTERM: the child must not outlive the command
+            process.kill()
+            process.wait()
+            raise
+        diagnostics.seek(0)
+        return _parse(out, process.returncode, diagnostics, timed_out)
+
+
+def _parse(out: bytes, returncode: int, diagnostics, timed_out: bool) -> _Child:
+    messages, count = _read_diagnostics(diagnostics)
+    # The child writes: READY, the tree's JSON text (which holds no newline), a newline, the status line.
+    started = out.startswith(_READY)
+    tree_bytes, status = b"", {}
+    end = out.rstrip(b"\n").rfind(b"\n")
+    if started and returncode == 0 and end >= len(_READY) - 1:
+        try:
+            status = json.loads(out[end + 1:])
+        except ValueError:
+            status = {}
+        tree_bytes = out[len(_READY):end]
+    if not isinstance(status, dict):
+        status = {}
+    return _Child(returncode, started, tree_bytes, status, messages, count, timed_out)
+
+
+class WarmSandbox:
+    """One process with USD loaded that forks a child per stage to read: the same child, limits and checks as
+    :func:`import_stage`, without USD's start-up each time (a few ms per stage instead of most of a second).
+
+    For reading many stages (the fuzz tests, batch tools)::
+
+        with WarmSandbox() as sandbox:
+            for path in paths:
+                read_stage_sandboxed(path, sandbox=sandbox)
+
+    The server imports USD and does nothing else (no USD call, so no thread: forking it is safe); each child is a
+    fork of it that reads one stage and exits.
+    """
+
+    def __init__(self):
+        self._folder = tempfile.TemporaryDirectory(prefix="sedris-light-usd-")
+        self._server = subprocess.Popen([sys.executable, "-P", "-m", "sedris_light.usd.sandbox", "--serve"],
+                                        stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
+        self._count = 0
+
+    def __enter__(self) -> "WarmSandbox":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def close(self) -> None:
+        if self._server.poll() is None:
+            self._server.stdin.close()
+            try:
+                self._server.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                self._server.kill()
+                self._server.wait()
+        self._server.stdout.close()
+        self._folder.cleanup()
+
+    def __call__(self, request: dict[str, Any]) -> _Child:
+        self._count += 1
+        result = os.path.join(self._folder.name, f"{self._count}.out")
+        diagnostics = os.path.join(self._folder.name, f"{self._count}.err")
+        line = {"request": request, "result": result, "diagnostics": diagnostics, "timeout": _wall_time(request)}
+        self._server.stdin.write(json.dumps(line).encode("utf-8") + b"\n")
+        self._server.stdin.flush()
+        reply = self._server.stdout.readline()
+        if not reply:
+            raise RuntimeError("the stage-reading server stopped")
+        answer = json.loads(reply)
+        try:
+            with open(result, "rb") as fh:
+                out = fh.read()
+            with open(diagnostics, "rb") as fh:
+                return _parse(out, answer["returncode"], fh, answer["timed_out"])
+        finally:
+            for leftover in (result, diagnostics):
+                with contextlib.suppress(OSError):
+                    os.unlink(leftover)
+
+
+def _read_diagnostics(stream) -> tuple[list[str], int]:
+    """The first few of USD's diagnostics (cleaned) and how many there were."""
+    head = stream.read(1 << 20)
+    rest_lines = 0
+    while True:
+        chunk = stream.read(1 << 20)
+        if not chunk:
+            break
+        rest_lines += len(_DIAGNOSTIC_START.findall(chunk))
+    text = head.decode("utf-8", "replace")
+    pieces = split_diagnostics(text)
+    messages = [m for m in (clean_usd_text(p, QUOTED_LENGTH) for p in pieces[:QUOTED_DIAGNOSTICS]) if m]
+    return messages, len(pieces) + rest_lines
+
+
+_DIAGNOSTIC_START = re.compile(rb"^(?:Coding |Runtime |Fatal )?(?:Error|Warning|Status)(?: in|:)", re.M)
+_SIGNAL_NAMES = {getattr(signal, n): n for n in ("SIGSEGV", "SIGBUS", "SIGABRT", "SIGILL", "SIGFPE", "SIGKILL",
+                                                 "SIGXCPU", "SIGTERM") if hasattr(signal, n)}
+
+
+def _said(child: _Child) -> str:
+    if not child.message_count:
+        return ""
+    quoted = "; ".join(f"\u201c{m}\u201d" for m in child.messages)
+    many = "a problem" if child.message_count == 1 else f"{child.message_count:,} problems"
+    return f" (USD reported {many}" + (f", the first: {quoted}" if quoted else "") + ")"
+
+
+def _error_of(status: dict[str, Any], name: str, child: _Child, memory_limit: int,
+              cpu_limit: float) -> Exception:
+    kind = status.get("status")
+    if kind == "error":
+        issues = [make_issue(i["code"], i["message"], i["pointer"]) for i in status.get("issues", [])]
+        message = status.get("message", f"{name}: the stage could not be read")
+        return UsdImportError(message if issues else message + _said(child), path=name,
+                              pointer=status.get("pointer"), code=status.get("code"), issues=issues)
+    if kind == "bug":  # an exception the reader did not expect: a bug of sedris-light, not of the file
+        return RuntimeError(f"the stage reader failed on {name}:\n{status.get('traceback', '')}")
+    memory = f"the limit of {format_size(memory_limit)} (raise it with --memory-limit)"
+    if kind == "memory":
+        reason = f"it needs more memory than {memory}"
+    elif child.timed_out:
+        reason = "it did not finish in time (the reading process was stopped)"
+    elif child.returncode in (-signal.SIGXCPU, -signal.SIGKILL):
+        reason = f"it needs more CPU time than the limit of {cpu_limit:g} s (raise it with --cpu-limit)"
+    elif child.returncode < 0:
+        signal_name = _SIGNAL_NAMES.get(-child.returncode, f"signal {-child.returncode}")
+        said = " ".join(child.messages).lower()
+        if any(word in said for word in ("bad_alloc", "out of memory", "cannot allocate")):
+            reason = f"USD ran out of memory on it ({signal_name}), needing more than {memory}"
+        elif not child.started:
+            reason = f"USD could not start under the limits ({signal_name})"
+        else:
+            reason = (f"USD crashed on it ({signal_name}): the file is damaged or nests too deeply, or it needs "
+                      f"more memory than {memory}")
+    elif not child.started:
+        reason = f"the USD reader could not start (exit status {child.returncode})"
+    else:
+        reason = f"the USD reader stopped without an answer (exit status {child.returncode})"
+    return UsdImportError(f"{name}: the stage could not be read: {reason}{_said(child)}", path=name,
+                          code="file-unreadable")
+
+
+def _checked(tree_bytes: bytes, name: str, status: dict[str, Any], child: _Child) -> ImportedStage:
+    """The tree, once the checker of every input finds no error in it; else its errors, located on the stage."""
+    from ..api import check_bytes
+    prims, palette_sources = status.get("prims", []), status.get("palette", [])
+    loaded = check_bytes(tree_bytes, name, encoding="json")
+    errors = [i for i in loaded.issues if i.severity == "error"]
+    del loaded
+    try:
+        tree = json.loads(tree_bytes)
+    except ValueError:  # the checker has already said why
+        tree = None
+    if errors:
+        located = [_on_stage(issue, tree, prims, palette_sources) for issue in errors]
+        first = located[0]
+        raise UsdImportError(f"{name}: {first.pointer or '(stage)'}: {first.message} [{first.code}]"
+                             + (f" (and {len(located) - 1} more)" if len(located) > 1 else ""), path=name,
+                             pointer=first.pointer, code=first.code, issues=located)
+    return ImportedStage(tree, int(status.get("lights", 0)), child.messages, child.message_count)
+
+
+def _on_stage(issue: Issue, tree: Any, prims: list[str], palette_sources: list[str]) -> Issue:
+    where = stage_property(tree, issue.pointer, prims, palette_sources) if isinstance(tree, dict) else None
+    message = issue.message if where else f"{issue.message} (in the transmittal built, at {issue.pointer or '/'})"
+    return make_issue(issue.code, message, where or "")
+
+
+# -- sizes -----------------------------------------------------------------------------------------------------------
+
+_SIZE = re.compile(r"\s*([0-9]+(?:\.[0-9]+)?)\s*([kmgt]?)(?:i?b)?\s*\Z", re.I)
+_UNITS = {"": 1, "k": 1 << 10, "m": 1 << 20, "g": 1 << 30, "t": 1 << 40}
+
+
+def parse_size(text: str) -> int:
+    """Bytes from ``4G``, ``4GiB``, ``512M``, ``1.5g`` or a plain number (units are powers of 1024)."""
+    match = _SIZE.match(str(text))
+    if not match:
+        raise ValueError(f"{shorten(str(text), 40)!r} is not a size (e.g. 4G, 512M, or a number of bytes)")
+    return int(float(match.group(1)) * _UNITS[match.group(2).lower()])
+
+
+def format_size(size: int) -> str:
+    for unit, scale in (("TiB", 1 << 40), ("GiB", 1 << 30), ("MiB", 1 << 20), ("KiB", 1 << 10)):
+        if size >= scale:
+            return f"{size / scale:g} {unit}"
+    return f"{size} bytes"
+
+
+# -- the child's side ----------------------------------------------------------------------------------------------
+
+def _limit(memory_limit: int, cpu_limit: float) -> None:
+    def cap(kind: int, soft: int, hard: int) -> None:
+        _, current_hard = resource.getrlimit(kind)
+        if current_hard != resource.RLIM_INFINITY:
+            soft, hard = min(soft, current_hard), min(hard, current_hard)
+        resource.setrlimit(kind, (soft, hard))
+
+    cap(resource.RLIMIT_AS, memory_limit, memory_limit)
+    seconds = max(1, math.ceil(cpu_limit))
+    # Past the soft limit SIGXCPU, past the hard one SIGKILL: either way the parent reads a CPU limit.
+    cap(resource.RLIMIT_CPU, seconds, seconds + 2)
+    cap(resource.RLIMIT_CORE, 0, 0)
+    cap(resource.RLIMIT_FSIZE, DIAGNOSTICS_BYTES, DIAGNOSTICS_BYTES)
+    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # past it a write fails; USD's next warning is simply lost
+
+
+def _die_with_parent() -> None:
+    try:
+        import ctypes
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+
+
+def _child_main(argv: list[str]) -> None:
+    """A spawned child: the request is the argument, the result goes to stdout, USD's diagnostics to stderr."""
+    result = os.fdopen(os.dup(1), "wb", buffering=1 << 20)
+    os.dup2(2, 1)  # USD writes to stdout too: into the diagnostics file, never into the result
+    _child_run(json.loads(argv[1]), result)
+
+
+def _serve() -> None:
+    """The server of :class:`WarmSandbox`: one request a line on stdin, a forked child each, one reply a line."""
+    from . import reader  # noqa: F401 - USD's start-up, once, before any fork
+    replies = os.fdopen(os.dup(1), "w", buffering=1)
+    os.dup2(os.open(os.devnull, os.O_WRONLY), 1)
+    for line in sys.stdin:
+        job = json.loads(line)
+        pid = os.fork()
+        if pid == 0:
+            _forked_child(job)
+        returncode, timed_out = _wait(pid, job["timeout"])
+        replies.write(json.dumps({"returncode": returncode, "timed_out": timed_out}) + "\n")
+
+
+def _forked_child(job: dict[str, Any]) -> None:
+    try:
+        diagnostics = os.open(job["diagnostics"], os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
+        os.dup2(diagnostics, 1)
+        os.dup2(diagnostics, 2)
+        os.close(diagnostics)
+        result = open(job["result"], "wb", buffering=1 << 20)
+        sys.stdin = open(os.devnull)
+        _child_run(job["request"], result)
+    finally:
+        os._exit(70)
+
+
+def _wait(pid: int, timeout: float) -> tuple[int, bool]:
+    deadline = time.monotonic() + timeout
+    delay = 0.0005
+    while True:
+        done, status = os.waitpid(pid, os.WNOHANG)
+        if done:
+            return os.waitstatus_to_exitcode(status), False
+        if time.monotonic() > deadline:
+            os.kill(pid, signal.SIGKILL)
+            _, status = os.waitpid(pid, 0)
+            return os.waitstatus_to_exitcode(status), True
+        time.sleep(delay)
+        delay = min(delay * 2, 0.02)
+
+
+def _child_run(request: dict[str, Any], result) -> None:
+    """Read one stage under the limits and write READY, the tree, the status line to ``result``; then exit."""
+    # Ctrl-C reaches the whole process group: the parent handles it and stops the child.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    _die_with_parent()
+    _limit(request["memory_limit"], request["cpu_limit"])
+    result.write(_READY)
+    result.flush()
+    try:
+        status = _read_into(result, request)
+    except MemoryError:
+        status = {"status": "memory"}
+    except RecursionError:
+        status = {"status": "error", "code": "file-unreadable",
+                  "message": f"{request['name']}: the stage could not be read: it nests too deeply"}
+    except UsdImportError as exc:
+        status = {"status": "error", "message": exc.message, "code": exc.code, "pointer": exc.pointer,
+                  "issues": [i.to_dict() for i in exc.issues]}
+    except Exception as exc:  # noqa: BLE001 - every failure goes to the parent
+        from pxr import Tf
+        if isinstance(exc, Tf.ErrorException):
+            from .errors import usd_reason
+            status = {"status": "error", "code": "file-unreadable",
+                      "message": f"{request['name']}: the stage could not be read: {usd_reason(exc)}"}
+        else:
+            status = {"status": "bug", "traceback": traceback.format_exc()}
+    try:
+        result.write(b"\n" + json.dumps(status).encode("utf-8") + b"\n")
+        result.flush()
+    except MemoryError:
+        result.write(_MEMORY_STATUS)
+        result.flush()
+    # No interpreter teardown: USD's static destructors run over whatever the damaged stage left behind.
+    os._exit(0)
+
+
+def _read_into(result, request: dict[str, Any]) -> dict[str, Any]:
+    from .reader import StageReader
+    reader = StageReader(request["path"], max_lights=request["max_lights"], name=request["name"])
+    plan = reader.merged()
+    write = result.write
+    write(json.dumps(plan.header())[:-1].encode("utf-8") + b', "objects": [')
+    dumps = json.dumps
+    count = 0
+    for obj in plan.objects():
+        write((b", " if count else b"") + dumps(obj, allow_nan=False).encode("utf-8"))
+        count += 1
+    write(b"]}")
+    return {"status": "ok", "prims": plan.prims, "palette": plan.palette_sources, "lights": reader.light_count}
+
+
+if __name__ == "__main__":
+    if sys.argv[1:] == ["--serve"]:
+        _serve()
+    else:
+        _child_main(sys.argv)
