@@ -105,13 +105,13 @@ def _sample_source(spec: str, groups):
 # ------------------------------------------------------------------------------------------------------- import
 
 def _size(ctx, param, value):
-    from sedris_light.usd.sandbox import MIN_MEMORY_LIMIT, parse_size
+    from sedris_light.usd.sandbox import MIN_MEMORY_LIMIT, format_size, parse_size
     try:
         size = None if value is None else parse_size(value)
     except ValueError as exc:
         raise click.BadParameter(str(exc)) from None
     if size is not None and size < MIN_MEMORY_LIMIT:
-        raise click.BadParameter("the reader needs at least 1 GiB (USD alone maps about 0.7 GiB)")
+        raise click.BadParameter(f"the stage reader needs at least {format_size(MIN_MEMORY_LIMIT)}")
     return size
 
 
@@ -119,11 +119,11 @@ def _size(ctx, param, value):
 @click.argument("stage")
 @click.option("-o", "--output", required=True, help="The transmittal to write: OUT.json or OUT.xml.")
 @click.option("--max-lights", type=click.IntRange(min=1), metavar="N", help="Refuse a stage of more lights "
-              "(default 1,000,000).")
+              "(default 200,000).")
 @click.option("--memory-limit", callback=_size, metavar="SIZE", help="Memory the stage reader may use, e.g. 4G "
               "(default 4 GiB).")
 @click.option("--cpu-limit", type=click.FloatRange(min=1), metavar="SECONDS", help="CPU time the stage reader "
-              "may use (default 300).")
+              "may use (default 120).")
 def import_(stage, output, max_lights, memory_limit, cpu_limit):
     """Read the lights of a stage that convert wrote back into a transmittal."""
     from sedris_light.api import write_tree

@@ -45,7 +45,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Iterator
 
-from pxr import Gf, Sdf, Tf, Usd
+from pxr import Gf, Pcp, Sdf, Tf, Usd
 
 from ..issues import Issue, make_issue
 from ..model import MAX_NAME_LENGTH
@@ -58,8 +58,9 @@ PRIMARY = "Primary_Light_Rendering_Behaviour"
 SECONDARY = "Secondary_Light_Rendering_Behaviour"
 #: The stage suffixes import reads.
 SUFFIXES = (".usda", ".usdc", ".usd")
-#: Most lights a stage may hold (``max_lights``): counted before anything is built.
-DEFAULT_MAX_LIGHTS = 1_000_000
+#: Most lights a stage may hold (``max_lights``): counted before anything is composed or built. Twice the scale
+#: the tool is measured at; the transmittal of 200,000 lights takes some 3 GB to check and write.
+DEFAULT_MAX_LIGHTS = 200_000
 #: Most issues kept for one stage; the rest are counted.
 MAX_ISSUES = 1000
 
@@ -165,7 +166,7 @@ class _Reading:
             self.problem("field-type", name, f"{name} is {_describe(value)}, not {_EXPECTED[kind]}")
             return fallback
         if checked is _NOT_FINITE:
-            self.problem("field-range", name, f"{name} is not finite ({_describe_numbers(value)})")
+            self.problem("field-range", name, f"{name} is not finite: {_describe_numbers(value)}")
             return fallback
         return checked
 
@@ -177,10 +178,10 @@ class _Reading:
         match = _BAD_CHARACTER.search(value)
         if match:
             self.problem("character-invalid", name, f"{name} holds U+{ord(match.group()):04X}, a character that "
-                         f"XML cannot hold and a {what} cannot have")
+                         "XML cannot hold and USD cannot store")
         elif len(value) > MAX_NAME_LENGTH:
             self.problem("limit-exceeded", name, f"{name} is {len(value)} characters long, over the limit of "
-                         f"{MAX_NAME_LENGTH} for a {what}")
+                         f"{MAX_NAME_LENGTH}")
         elif not value and what == "id":
             self.problem("object-invalid", name, f"{name} is empty; an id must be a non-empty string")
         return value
@@ -311,10 +312,36 @@ class StageReader:
         # user never meant to read); an internal arc (an empty asset path) stays within the layer.
         others = sorted({asset for asset in layer.GetCompositionAssetDependencies() if asset})
         if others:
-            listed = ", ".join(shorten(a, 60) for a in others[:3]) + (", …" if len(others) > 3 else "")
+            # A long path is cut at its start: its end names the file.
+            listed = ", ".join(a if len(a) <= 60 else "\u2026" + a[-59:] for a in others[:3]) + \
+                (", \u2026" if len(others) > 3 else "")
             raise UsdImportError(f"{path}: the stage refers to other files ({listed}); import reads one "
                                  "self-contained stage", path=path, code="file-unreadable")
+        self._count_lights(layer)
         return Usd.Stage.Open(layer, Usd.Stage.LoadNone)
+
+    def _count_lights(self, layer: Sdf.Layer) -> None:
+        """Refuse a stage of more than ``max_lights`` prims where lights go (``/World/*/*/*``), counted by their
+        composed names, before the stage composes them: a few kB of inherits can make millions of prims, whose
+        composition alone would take minutes and GBs."""
+        cache = Pcp.Cache(Pcp.LayerStackIdentifier(layer), usd=True)
+
+        def names(path: Sdf.Path) -> list[str]:
+            index, _ = cache.ComputePrimIndex(path)
+            return list(index.ComputePrimChildNames()[0]) if index.IsValid() else []
+
+        count = 0
+        world = Sdf.Path(f"/{WORLD}")
+        for group in names(world):
+            group_path = world.AppendChild(group)
+            for chunk in names(group_path):
+                count += len(names(group_path.AppendChild(chunk)))
+                if count > self.max_lights:
+                    raise self.too_many()
+
+    def too_many(self) -> UsdImportError:
+        return UsdImportError(f"{self.path}: the stage holds more than {self.max_lights:,} lights, the limit (raise "
+                              "it with --max-lights)", path=self.path, code="limit-exceeded")
 
     def _refuse_clips(self, prim: Usd.Prim) -> None:
         if prim.HasAuthoredMetadata("clips") or prim.HasAuthoredMetadata("clipSets"):
@@ -349,9 +376,7 @@ class StageReader:
                 # Counted by name before any prim object is made: a few kB of stage can compose millions of prims.
                 self.light_count += len(chunk.GetChildrenNames())
                 if self.light_count > self.max_lights:
-                    raise UsdImportError(
-                        f"{self.path}: the stage holds more than {self.max_lights:,} lights, the limit (raise it "
-                        "with --max-lights)", path=self.path, code="limit-exceeded")
+                    raise self.too_many()
                 for light in chunk.GetChildren():
                     if light.HasAttribute("sedris:class"):
                         group.lights.append(light)
@@ -412,7 +437,6 @@ class Plan:
         self.palette_sources = []
         try:
             ids = self._ids()
-            reader.raise_issues()
             palette_id = PALETTE_ID
             taken = set(ids)
             n = 2

@@ -7,15 +7,19 @@ So :func:`import_stage` reads in a child (``python -m sedris_light.usd.sandbox``
 
 - caps its own address space (``RLIMIT_AS``, ``memory_limit``) and CPU time (``RLIMIT_CPU``, ``cpu_limit``), and
   makes no core dump;
-- keeps USD's diagnostics to itself (its stderr, and its stdout, go to a file the parent reads: a count and the
-  first few, cleaned of C++ names and USD's source paths, shortened);
+- keeps USD's diagnostics to itself: its stderr (and its stdout) go to a pipe the parent reads, keeping a count and
+  the first few, cleaned of C++ names and USD's source paths, shortened;
 - returns plain data only: the transmittal as JSON text, then one line of status (the prim each object came from,
-  or the error with its issues) on a pipe.
+  or the error with its issues).
 
 Whatever happens to the child (a crash, a limit, a hang, an exception) comes back as one
 :class:`~sedris_light.usd.errors.UsdImportError` ``"<file>: the stage could not be read: <why>"``. A tree that does
 come back goes through :func:`sedris_light.api.check_bytes`, the checker of every input, and its issues are located
 on the stage (prim path and attribute) before anything is returned: what import writes validates.
+
+What the limits allow, measured on a flat stage (every value on every light; 2 cores): reading takes about 8 kB of
+memory and 0.17 ms of CPU per light on top of USD's 1 GiB, so the defaults read some 400,000 lights; a compact
+stage (lights inheriting shared values) takes less of both.
 """
 from __future__ import annotations
 
@@ -29,6 +33,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import traceback
 from dataclasses import dataclass, field
@@ -39,14 +44,15 @@ from ..issues import Issue, make_issue
 from .errors import UsdImportError, clean_usd_text, shorten, split_diagnostics
 from .reader import DEFAULT_MAX_LIGHTS, SUFFIXES, stage_property
 
-#: Address space of the reading process (``memory_limit``, bytes): USD itself maps about 0.7 GiB.
+#: Address space of the reading process (``memory_limit``, bytes).
 DEFAULT_MEMORY_LIMIT = 4 << 30
-#: Below this USD cannot even start (it dies with SIGSEGV while loading).
-MIN_MEMORY_LIMIT = 1 << 30
-#: CPU time of the reading process (``cpu_limit``, seconds): a million-light stage needs about a third of it.
-DEFAULT_CPU_LIMIT = 300.0
-#: Bytes of USD's diagnostics the child may write (``RLIMIT_FSIZE``): thousands of lines, not gigabytes.
-DIAGNOSTICS_BYTES = 16 << 20
+#: Below this USD cannot open even a small stage (it dies with SIGSEGV as its threads start): it maps 1 GiB.
+MIN_MEMORY_LIMIT = 3 << 29
+#: CPU time of the reading process (``cpu_limit``, seconds): about twice what a stage that fits the default
+#: memory limit needs.
+DEFAULT_CPU_LIMIT = 120.0
+#: USD's diagnostics kept for quoting (the first bytes of its stderr; the rest is only counted).
+DIAGNOSTICS_KEPT = 1 << 20
 #: USD's diagnostics quoted in an error message, and how much of each.
 QUOTED_DIAGNOSTICS = 2
 QUOTED_LENGTH = 120
@@ -125,29 +131,87 @@ def _wall_time(request: dict[str, Any]) -> float:
     return 60.0 + 4.0 * request["cpu_limit"]
 
 
+def _child_environment() -> dict[str, str]:
+    # glibc reserves 64 MB of address space per malloc arena, and makes up to 8 arenas a core as USD's threads
+    # start: on a many-core machine that alone would reach the address-space limit with little memory in use.
+    return {**os.environ, "MALLOC_ARENA_MAX": "2"}
+
+
+class _Diagnostics(threading.Thread):
+    """Drains a child's stderr: keeps its first :data:`DIAGNOSTICS_KEPT` bytes, counts the diagnostics of the rest
+    (USD can print millions of lines; none of it is stored on disk or held in memory)."""
+
+    def __init__(self, stream):
+        super().__init__(daemon=True)
+        self.stream = stream
+        self.head = b""
+        self.later = 0
+
+    def run(self) -> None:
+        read = self.stream.read
+        while True:
+            chunk = read(1 << 16)
+            if not chunk:
+                break
+            room = DIAGNOSTICS_KEPT - len(self.head)
+            if room > 0:
+                self.head += chunk[:room]
+                chunk = chunk[room:]
+            if chunk:
+                self.later += len(_DIAGNOSTIC_START.findall(chunk))
+
+    def summary(self) -> tuple[list[str], int]:
+        """The first few diagnostics (cleaned) and how many there were."""
+        pieces = split_diagnostics(self.head.decode("utf-8", "replace"))
+        messages = [m for m in (clean_usd_text(p, QUOTED_LENGTH) for p in pieces[:QUOTED_DIAGNOSTICS]) if m]
+        return messages, len(pieces) + self.later
+
+
+class _Drain(threading.Thread):
+    def __init__(self, stream):
+        super().__init__(daemon=True)
+        self.stream = stream
+        self.chunks: list[bytes] = []
+
+    def run(self) -> None:
+        read = self.stream.read
+        while True:
+            chunk = read(1 << 20)
+            if not chunk:
+                break
+            self.chunks.append(chunk)
+
+
 def _spawn(request: dict[str, Any]) -> _Child:
-    """Read in a new process: ``python -m sedris_light.usd.sandbox REQUEST`` (-P: nothing imported from the
+    """Read in a new process: ``python -P -m sedris_light.usd.sandbox REQUEST`` (-P: nothing imported from the
     current folder)."""
     command = [sys.executable, "-P", "-m", "sedris_light.usd.sandbox", json.dumps(request)]
+    process = subprocess.Popen(command, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               env=_child_environment())
+    out, diagnostics = _Drain(process.stdout), _Diagnostics(process.stderr)
+    out.start()
+    diagnostics.start()
     timed_out = False
-    with tempfile.TemporaryFile(prefix="sedris-light-usd-") as diagnostics:
-        process = subprocess.Popen(command, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=diagnostics)
+    try:
         try:
-            out, _ = process.communicate(timeout=_wall_time(request))
+            process.wait(timeout=_wall_time(request))
         except subprocess.TimeoutExpired:
             process.kill()
-            out, _ = process.communicate()
-            timed_out = True
-        except BaseException:  # Ctrl-C, SIGTERM: the child must not outlive the command
-            process.kill()
             process.wait()
-            raise
-        diagnostics.seek(0)
-        return _parse(out, process.returncode, diagnostics, timed_out)
+            timed_out = True
+    except BaseException:  # Ctrl-C, SIGTERM: the child must not outlive the command
+        process.kill()
+        process.wait()
+        raise
+    finally:
+        out.join()
+        diagnostics.join()
+        process.stdout.close()
+        process.stderr.close()
+    return _parse(b"".join(out.chunks), process.returncode, *diagnostics.summary(), timed_out)
 
 
-def _parse(out: bytes, returncode: int, diagnostics, timed_out: bool) -> _Child:
-    messages, count = _read_diagnostics(diagnostics)
+def _parse(out: bytes, returncode: int, messages: list[str], count: int, timed_out: bool) -> _Child:
     # The child writes: READY, the tree's JSON text (which holds no newline), a newline, the status line.
     started = out.startswith(_READY)
     tree_bytes, status = b"", {}
@@ -180,7 +244,8 @@ class WarmSandbox:
     def __init__(self):
         self._folder = tempfile.TemporaryDirectory(prefix="sedris-light-usd-")
         self._server = subprocess.Popen([sys.executable, "-P", "-m", "sedris_light.usd.sandbox", "--serve"],
-                                        stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
+                                        stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+                                        env=_child_environment())
         self._count = 0
 
     def __enter__(self) -> "WarmSandbox":
@@ -203,8 +268,7 @@ class WarmSandbox:
     def __call__(self, request: dict[str, Any]) -> _Child:
         self._count += 1
         result = os.path.join(self._folder.name, f"{self._count}.out")
-        diagnostics = os.path.join(self._folder.name, f"{self._count}.err")
-        line = {"request": request, "result": result, "diagnostics": diagnostics, "timeout": _wall_time(request)}
+        line = {"request": request, "result": result, "timeout": _wall_time(request)}
         self._server.stdin.write(json.dumps(line).encode("utf-8") + b"\n")
         self._server.stdin.flush()
         reply = self._server.stdout.readline()
@@ -214,27 +278,12 @@ class WarmSandbox:
         try:
             with open(result, "rb") as fh:
                 out = fh.read()
-            with open(diagnostics, "rb") as fh:
-                return _parse(out, answer["returncode"], fh, answer["timed_out"])
+        except FileNotFoundError:
+            out = b""
         finally:
-            for leftover in (result, diagnostics):
-                with contextlib.suppress(OSError):
-                    os.unlink(leftover)
-
-
-def _read_diagnostics(stream) -> tuple[list[str], int]:
-    """The first few of USD's diagnostics (cleaned) and how many there were."""
-    head = stream.read(1 << 20)
-    rest_lines = 0
-    while True:
-        chunk = stream.read(1 << 20)
-        if not chunk:
-            break
-        rest_lines += len(_DIAGNOSTIC_START.findall(chunk))
-    text = head.decode("utf-8", "replace")
-    pieces = split_diagnostics(text)
-    messages = [m for m in (clean_usd_text(p, QUOTED_LENGTH) for p in pieces[:QUOTED_DIAGNOSTICS]) if m]
-    return messages, len(pieces) + rest_lines
+            with contextlib.suppress(OSError):
+                os.unlink(result)
+        return _parse(out, answer["returncode"], answer["messages"], answer["count"], answer["timed_out"])
 
 
 _DIAGNOSTIC_START = re.compile(rb"^(?:Coding |Runtime |Fatal )?(?:Error|Warning|Status)(?: in|:)", re.M)
@@ -261,8 +310,9 @@ def _error_of(status: dict[str, Any], name: str, child: _Child, memory_limit: in
     if kind == "bug":  # an exception the reader did not expect: a bug of sedris-light, not of the file
         return RuntimeError(f"the stage reader failed on {name}:\n{status.get('traceback', '')}")
     memory = f"the limit of {format_size(memory_limit)} (raise it with --memory-limit)"
-    if kind == "memory":
-        reason = f"it needs more memory than {memory}"
+    said = _said(child)
+    if kind == "memory":  # what USD printed then is Python's own complaints about the memory
+        reason, said = f"it needs more memory than {memory}", ""
     elif child.timed_out:
         reason = "it did not finish in time (the reading process was stopped)"
     elif child.returncode in (-signal.SIGXCPU, -signal.SIGKILL):
@@ -281,7 +331,7 @@ def _error_of(status: dict[str, Any], name: str, child: _Child, memory_limit: in
         reason = f"the USD reader could not start (exit status {child.returncode})"
     else:
         reason = f"the USD reader stopped without an answer (exit status {child.returncode})"
-    return UsdImportError(f"{name}: the stage could not be read: {reason}{_said(child)}", path=name,
+    return UsdImportError(f"{name}: the stage could not be read: {reason}{said}", path=name,
                           code="file-unreadable")
 
 
@@ -346,8 +396,6 @@ def _limit(memory_limit: int, cpu_limit: float) -> None:
     # Past the soft limit SIGXCPU, past the hard one SIGKILL: either way the parent reads a CPU limit.
     cap(resource.RLIMIT_CPU, seconds, seconds + 2)
     cap(resource.RLIMIT_CORE, 0, 0)
-    cap(resource.RLIMIT_FSIZE, DIAGNOSTICS_BYTES, DIAGNOSTICS_BYTES)
-    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # past it a write fails; USD's next warning is simply lost
 
 
 def _die_with_parent() -> None:
@@ -372,16 +420,24 @@ def _serve() -> None:
     os.dup2(os.open(os.devnull, os.O_WRONLY), 1)
     for line in sys.stdin:
         job = json.loads(line)
+        read_end, write_end = os.pipe()
         pid = os.fork()
         if pid == 0:
-            _forked_child(job)
-        returncode, timed_out = _wait(pid, job["timeout"])
-        replies.write(json.dumps({"returncode": returncode, "timed_out": timed_out}) + "\n")
+            os.close(read_end)
+            _forked_child(job, write_end)
+        os.close(write_end)
+        with os.fdopen(read_end, "rb") as stream:
+            diagnostics = _Diagnostics(stream)
+            diagnostics.start()
+            returncode, timed_out = _wait(pid, job["timeout"])
+            diagnostics.join()
+        messages, count = diagnostics.summary()
+        replies.write(json.dumps({"returncode": returncode, "timed_out": timed_out, "messages": messages,
+                                  "count": count}) + "\n")
 
 
-def _forked_child(job: dict[str, Any]) -> None:
+def _forked_child(job: dict[str, Any], diagnostics: int) -> None:
     try:
-        diagnostics = os.open(job["diagnostics"], os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
         os.dup2(diagnostics, 1)
         os.dup2(diagnostics, 2)
         os.close(diagnostics)
