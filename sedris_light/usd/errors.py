@@ -43,7 +43,7 @@ def shorten(text: str, limit: int = MESSAGE_LIMIT) -> str:
 
 
 # USD's build names and locations: a C++ namespace on every symbol, the path of a source file of USD's build.
-_NAMESPACE = re.compile(r"pxrInternal_v\d+_\d+(?:_\d+)?__pxrReserved__::")
+_NAMESPACE = re.compile(r"pxrInternal_v\d+_\d+(?:_\d+)?__pxrReserved__(?:::|_)?")
 _SOURCE_FILE = re.compile(r"(?:/[\w.+-]+)+\.(?:cpp|h|hpp|cc|c)\b")
 # "Error in '<function>' at line N in file <source> : '<commentary>'" (from a Tf.ErrorException);
 # "Warning: in <function> at line N of <source> -- <commentary>" (printed on stderr).
