@@ -306,3 +306,18 @@ def test_a_hand_made_compact_stage(tmp_path):
                    if o["class"] == "Point"]
     assert all(p["components"] == expected["components"] for p in points)
     assert StageReader(path).light_count == 6
+
+
+def test_a_stage_with_very_many_bad_values_lists_the_first_and_counts_the_rest(tmp_path):
+    from pxr import Sdf
+    path = attacks.seed_stage(tmp_path / "many-bad.usdc", [seed_example_1(id=f"L{i}") for i in range(30)])
+    layer = Sdf.Layer.FindOrOpen(str(path))
+    for i in range(30):
+        attacks.retype(layer, f"/World/t/Lights_0000/L{i}", "sedris:lobe:verticalWidth", Sdf.ValueTypeNames.Double,
+                       float("nan"))
+    layer.Save()
+    with pytest.raises(UsdImportError) as caught:
+        read_stage(path)
+    lines = caught.value.located().splitlines()
+    assert len(lines) == 21 and lines[-1] == f"{path} — and 10 more errors", lines[-2:]
+    assert caught.value.issue_count == 30

@@ -21,9 +21,11 @@ class UsdImportError(SedrisLightError):
     that sedris-light wrote, or holding values that are no light's (``issues``: every such value, located by the
     prim path and attribute, as :class:`~sedris_light.issues.Issue` records whose pointer is the property's path)."""
 
-    def __init__(self, message: str, *, issues: list | None = None, **kwargs):
+    def __init__(self, message: str, *, issues: list | None = None, issue_count: int | None = None, **kwargs):
         super().__init__(message, **kwargs)
         self.issues = list(issues or [])
+        #: How many issues there were (``issues`` keeps the first ones of a stage with very many).
+        self.issue_count = len(self.issues) if issue_count is None else max(issue_count, len(self.issues))
 
     def located(self) -> str:
         if not self.issues:
@@ -31,8 +33,9 @@ class UsdImportError(SedrisLightError):
         from ..issues import format_issue
         errors = [i for i in self.issues if i.severity == "error"] or self.issues
         lines = [format_issue(self.path, issue) for issue in errors[:LISTED_ISSUES]]
-        if len(errors) > LISTED_ISSUES:
-            lines.append(f"{self.path or '<input>'} — and {len(errors) - LISTED_ISSUES} more errors")
+        more = max(self.issue_count, len(errors)) - len(lines)
+        if more > 0:
+            lines.append(f"{self.path or '<input>'} — and {more:,} more errors")
         return "\n".join(lines)
 
 

@@ -1,6 +1,6 @@
 """Import: the lights of a stage that :func:`~sedris_light.usd.writer.write_stage` wrote, back as a transmittal.
 
-The result is the JSON form of SPEC 2 (a plain dict); the JSON and XML writers turn it into a file. Only the
+The result is a transmittal in its JSON form (a plain dict); the JSON and XML writers turn it into a file. Only the
 ``sedris:`` attributes and the translations are read: they hold the exact light, while the UsdLux attributes are an
 approximation of it (float32 colour and intensity, a cone for the pyramid).
 
@@ -66,7 +66,7 @@ MAX_ISSUES = 1000
 
 
 def read_stage(path: str | os.PathLike, *, max_lights: int = DEFAULT_MAX_LIGHTS) -> dict[str, Any]:
-    """The lights of the stage at ``path`` as one transmittal dict (SPEC 2's JSON form).
+    """The lights of the stage at ``path`` as one transmittal dict (its JSON form).
 
     With several groups (several input transmittals), their Points are concatenated in order and the name is their
     names joined by ``+``. Raises :class:`UsdImportError` (with every bad value as ``issues``).
@@ -284,7 +284,8 @@ class StageReader:
             first = self.issues.kept[0]
             more = f" (and {self.issues.count - 1} more)" if self.issues.count > 1 else ""
             raise UsdImportError(f"{self.path}: {first.pointer}: {first.message}{more}", path=self.path,
-                                 pointer=first.pointer, code=first.code, issues=self.issues.kept)
+                                 pointer=first.pointer, code=first.code, issues=self.issues.kept,
+                                 issue_count=self.issues.count)
 
     # -- opening
 

@@ -28,7 +28,6 @@ import json
 import math
 import os
 import re
-import resource
 import signal
 import subprocess
 import sys
@@ -73,7 +72,7 @@ class ImportedStage:
 
 def import_stage(path: str | os.PathLike, *, max_lights: int = DEFAULT_MAX_LIGHTS,
                  memory_limit: int = DEFAULT_MEMORY_LIMIT, cpu_limit: float = DEFAULT_CPU_LIMIT) -> dict[str, Any]:
-    """The lights of the stage at ``path`` as one transmittal (SPEC 2's JSON form), read safely from any file.
+    """The lights of the stage at ``path`` as one transmittal (its JSON form), read safely from any file.
 
     ``max_lights``: a stage of more lights is refused (counted before anything is built). ``memory_limit``: the
     reader's address space in bytes (at least :data:`MIN_MEMORY_LIMIT`). ``cpu_limit``: its CPU time in seconds.
@@ -306,7 +305,8 @@ def _error_of(status: dict[str, Any], name: str, child: _Child, memory_limit: in
         issues = [make_issue(i["code"], i["message"], i["pointer"]) for i in status.get("issues", [])]
         message = status.get("message", f"{name}: the stage could not be read")
         return UsdImportError(message if issues else message + _said(child), path=name,
-                              pointer=status.get("pointer"), code=status.get("code"), issues=issues)
+                              pointer=status.get("pointer"), code=status.get("code"), issues=issues,
+                              issue_count=status.get("issue_count"))
     if kind == "bug":  # an exception the reader did not expect: a bug of sedris-light, not of the file
         return RuntimeError(f"the stage reader failed on {name}:\n{status.get('traceback', '')}")
     memory = f"the limit of {format_size(memory_limit)} (raise it with --memory-limit)"
@@ -319,8 +319,8 @@ def _error_of(status: dict[str, Any], name: str, child: _Child, memory_limit: in
         reason = f"it needs more CPU time than the limit of {cpu_limit:g} s (raise it with --cpu-limit)"
     elif child.returncode < 0:
         signal_name = _SIGNAL_NAMES.get(-child.returncode, f"signal {-child.returncode}")
-        said = " ".join(child.messages).lower()
-        if any(word in said for word in ("bad_alloc", "out of memory", "cannot allocate")):
+        printed = " ".join(child.messages).lower()
+        if any(word in printed for word in ("bad_alloc", "out of memory", "cannot allocate")):
             reason = f"USD ran out of memory on it ({signal_name}), needing more than {memory}"
         elif not child.started:
             reason = f"USD could not start under the limits ({signal_name})"
@@ -385,6 +385,8 @@ def format_size(size: int) -> str:
 # -- the child's side ----------------------------------------------------------------------------------------------
 
 def _limit(memory_limit: int, cpu_limit: float) -> None:
+    import resource  # POSIX only, and only the child needs it
+
     def cap(kind: int, soft: int, hard: int) -> None:
         _, current_hard = resource.getrlimit(kind)
         if current_hard != resource.RLIM_INFINITY:
@@ -424,6 +426,7 @@ def _serve() -> None:
         pid = os.fork()
         if pid == 0:
             os.close(read_end)
+            replies.close()
             _forked_child(job, write_end)
         os.close(write_end)
         with os.fdopen(read_end, "rb") as stream:
@@ -441,8 +444,9 @@ def _forked_child(job: dict[str, Any], diagnostics: int) -> None:
         os.dup2(diagnostics, 1)
         os.dup2(diagnostics, 2)
         os.close(diagnostics)
-        result = open(job["result"], "wb", buffering=1 << 20)
+        os.dup2(os.open(os.devnull, os.O_RDONLY), 0)  # not the server's requests
         sys.stdin = open(os.devnull)
+        result = open(job["result"], "wb", buffering=1 << 20)
         _child_run(job["request"], result)
     finally:
         os._exit(70)
@@ -480,7 +484,7 @@ def _child_run(request: dict[str, Any], result) -> None:
                   "message": f"{request['name']}: the stage could not be read: it nests too deeply"}
     except UsdImportError as exc:
         status = {"status": "error", "message": exc.message, "code": exc.code, "pointer": exc.pointer,
-                  "issues": [i.to_dict() for i in exc.issues]}
+                  "issues": [i.to_dict() for i in exc.issues], "issue_count": exc.issue_count}
     except Exception as exc:  # noqa: BLE001 - every failure goes to the parent
         from pxr import Tf
         if isinstance(exc, Tf.ErrorException):
