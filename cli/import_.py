@@ -18,6 +18,18 @@ class ImportOptions:
     output: str | None                 # None or "-": stdout
     output_format: str                 # json or xml
     common: InputOptions
+    limits: tuple[tuple[str, object], ...] = ()   # max_lights, memory_limit, cpu_limit as given (else defaults)
+
+
+def _size(ctx, param, value):
+    from sedris_light.usd.sandbox import MIN_MEMORY_LIMIT, format_size, parse_size
+    try:
+        size = None if value is None else parse_size(value)
+    except ValueError as exc:
+        raise click.BadParameter(str(exc)) from None
+    if size is not None and size < MIN_MEMORY_LIMIT:
+        raise click.BadParameter(f"the stage reader needs at least {format_size(MIN_MEMORY_LIMIT)}")
+    return size
 
 
 @click.command(name="import")
@@ -27,16 +39,24 @@ class ImportOptions:
                    "or '-'.")
 @click.option("--format", "output_format", type=click.Choice(INPUT_FORMATS), default=None,
               help="The encoding: by default the output's suffix, and json on stdout.")
+@click.option("--max-lights", type=click.IntRange(min=1), metavar="N",
+              help="Refuse a stage of more lights, counted before anything is built (default 200,000).")
+@click.option("--memory-limit", callback=_size, metavar="SIZE",
+              help="Memory the stage reader (a child process) may use, e.g. 4G (default 4 GiB).")
+@click.option("--cpu-limit", type=click.FloatRange(min=1), metavar="SECONDS",
+              help="CPU time the stage reader may use (default 120).")
 @strict_option
 @quiet_option
-def import_(stage, output, output_format, strict, quiet):
+def import_(stage, output, output_format, max_lights, memory_limit, cpu_limit, strict, quiet):
     """Read the lights of a stage (.usda or .usdc) that convert wrote back into a transmittal.
 
     The transmittal is checked as validate would check it; its warnings are printed to stderr, located in the
     written file.
     """
+    limits = tuple((k, v) for k, v in (("max_lights", max_lights), ("memory_limit", memory_limit),
+                                         ("cpu_limit", cpu_limit)) if v is not None)
     options = ImportOptions(stage, output, _encoding(output, output_format),
-                            InputOptions(strict=strict, quiet=quiet))
+                            InputOptions(strict=strict, quiet=quiet), limits)
     run_import(options)
     return 0
 
@@ -58,7 +78,7 @@ def run_import(options: ImportOptions) -> None:
     from sedris_light.api import check_bytes
     from sedris_light.atomic import check_target
     from sedris_light.errors import InvalidTransmittal
-    from sedris_light.usd import read_stage
+    from sedris_light.usd.sandbox import import_stage
 
     if not Path(options.stage).is_file():
         from sedris_light.issues import make_issue
@@ -67,7 +87,9 @@ def run_import(options: ImportOptions) -> None:
         raise InvalidTransmittal(options.stage, [make_issue(code, what, "")])
     if not to_stdout(options.output):
         check_target(options.output)
-    data = formats.by_name(options.output_format).write(read_stage(options.stage))
+    # The stage is read in a child process under memory and CPU limits: a damaged or hostile file is one clean
+    # error, never a crash of this process.
+    data = formats.by_name(options.output_format).write(import_stage(options.stage, **dict(options.limits)))
     name = STDOUT_NAME if to_stdout(options.output) else options.output
     loaded = check_bytes(data, name, options.output_format)
     show_warnings(name, loaded.issues, options.common)

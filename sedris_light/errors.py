@@ -6,6 +6,10 @@ command gives for which exception is the command line's business (``cli/``), not
 from __future__ import annotations
 
 
+#: Most issues one error lists; the rest are counted.
+LISTED_ISSUES = 20
+
+
 class SedrisLightError(Exception):
     """Root of every error the library raises for a user's mistake (bad input, bad option, unwritable output)."""
 
@@ -76,7 +80,26 @@ class UsdExportError(SedrisLightError):
 
 
 class UsdImportError(SedrisLightError):
-    """A USD file that cannot be read back as lights (unreadable, or not a stage that sedris-light wrote)."""
+    """A USD file that cannot be read back as lights: unreadable or damaged, beyond the reader's limits, not a stage
+    that sedris-light wrote, or holding values that are no light's (``issues``: every such value, located by the
+    prim path and attribute, as :class:`~sedris_light.issues.Issue` records whose pointer is the property's path)."""
+
+    def __init__(self, message: str, *, issues: list | None = None, issue_count: int | None = None, **kwargs):
+        super().__init__(message, **kwargs)
+        self.issues = list(issues or [])
+        #: How many issues there were (``issues`` keeps the first ones of a stage with very many).
+        self.issue_count = len(self.issues) if issue_count is None else max(issue_count, len(self.issues))
+
+    def located(self) -> str:
+        if not self.issues:
+            return super().located()
+        from .issues import format_issue
+        errors = [i for i in self.issues if i.severity == "error"] or self.issues
+        lines = [format_issue(self.path, issue) for issue in errors[:LISTED_ISSUES]]
+        more = max(self.issue_count, len(errors)) - len(lines)
+        if more > 0:
+            lines.append(f"{self.path or '<input>'} — and {more:,} more errors")
+        return "\n".join(lines)
 
 
 class PlotError(SedrisLightError):
