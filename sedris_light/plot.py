@@ -7,7 +7,9 @@ allows). Angle pairs that are no direction (SPEC 4: one angle in front of the li
 are grey.
 
 matplotlib is an optional extra (``sedris-light[plot]``), imported only here and only when a plot is drawn; the
-figure is rendered through its Agg canvas without pyplot, so no global backend or figure state is touched.
+figure is rendered through its Agg canvas without pyplot, so no global backend or figure state is touched (the
+rcParams only for the moment of drawing, and put back). Text is drawn as it is: the light's id is the author's,
+never a formula or LaTeX.
 """
 from __future__ import annotations
 
@@ -18,9 +20,10 @@ from pathlib import Path
 import numpy as np
 
 from . import numerics
-from .atomic import write_with
+from .atomic import check_target, write_with
 from .errors import SedrisLightError
 from .lights import Light
+from .paths import shown
 
 #: Samples along each axis of the picture.
 GRID = 401
@@ -59,15 +62,18 @@ def lobe_image(light: Light, grid: int = GRID) -> tuple[np.ndarray, np.ndarray, 
     return angles, intensity, source, valid, extent
 
 
-def plot_lobe(light: Light, path: str | os.PathLike) -> None:
+def plot_lobe(light: Light, path: str | os.PathLike, *, force: bool = False) -> None:
     """Draw the light's intensity and colours over (h, v) with the lobe's edge, and write it to ``path``.
 
-    The format follows the suffix: .png, .svg or .pdf. The file is written atomically.
+    The format follows the suffix: .png, .svg or .pdf. The file is written atomically; ``force`` replaces a
+    read-only one.
     """
-    fmt = _FORMATS.get(Path(path).suffix.lower())
+    fmt = _FORMATS.get(Path(os.fsdecode(path)).suffix.lower())
     if fmt is None:
-        raise PlotError(f"cannot plot to {path}: give a .png, .svg or .pdf file", path=str(path))
+        raise PlotError(f"cannot plot to {shown(path)}: give a .png, .svg or .pdf file", path=shown(path))
+    check_target(path, force=force)  # before the drawing, which takes a second
     try:
+        import matplotlib
         from matplotlib import colormaps
         from matplotlib.backends.backend_agg import FigureCanvasAgg
         from matplotlib.figure import Figure
@@ -84,36 +90,41 @@ def plot_lobe(light: Light, path: str | os.PathLike) -> None:
     deg = math.degrees(extent)
     box = (-deg, deg, -deg, deg)
 
-    figure = Figure(figsize=(11, 5), layout="constrained")
-    FigureCanvasAgg(figure)
-    seen_axes, intensity_axes = figure.subplots(1, 2)
-    seen_axes.imshow(np.clip(seen, 0, 1), origin="lower", extent=box, interpolation="nearest")
-    seen_axes.set_title("what an observer sees (colour x intensity)")
-    shown = np.ma.masked_invalid(intensity)
-    image = intensity_axes.imshow(shown, origin="lower", extent=box, cmap=colormaps["viridis"].with_extremes(bad=_NO_DIRECTION_GREY), vmin=0.0,
-                                  vmax=max(1.0, float(np.nanmax(intensity)) if valid.any() else 1.0),
-                                  interpolation="nearest")
-    figure.colorbar(image, ax=intensity_axes, label="intensity")
-    intensity_axes.set_title("intensity")
+    # Never LaTeX, whatever a matplotlibrc asks (text.usetex): the labels need none, it may not be installed,
+    # and the caption holds the author's text.
+    with matplotlib.rc_context({"text.usetex": False}):
+        figure = Figure(figsize=(11, 5), layout="constrained")
+        FigureCanvasAgg(figure)
+        seen_axes, intensity_axes = figure.subplots(1, 2)
+        seen_axes.imshow(np.clip(seen, 0, 1), origin="lower", extent=box, interpolation="nearest")
+        seen_axes.set_title("what an observer sees (colour x intensity)")
+        masked = np.ma.masked_invalid(intensity)
+        image = intensity_axes.imshow(masked, origin="lower", extent=box, cmap=colormaps["viridis"].with_extremes(bad=_NO_DIRECTION_GREY), vmin=0.0,
+                                      vmax=max(1.0, float(np.nanmax(intensity)) if valid.any() else 1.0),
+                                      interpolation="nearest")
+        figure.colorbar(image, ax=intensity_axes, label="intensity")
+        intensity_axes.set_title("intensity")
 
-    handles = [Patch(color=light.primary.rgb, label="primary"), Patch(color="black", label="none"),
-               Patch(color=_NO_DIRECTION_GREY, label="no direction")]
-    if light.secondary is not None:
-        handles.insert(1, Patch(color=light.secondary.rgb, label="secondary"))
-    if light.lobe is not None:
-        a = math.degrees(light.lobe.horizontal_width / 2)
-        b = math.degrees(light.lobe.vertical_width / 2)
+        handles = [Patch(color=light.primary.rgb, label="primary"), Patch(color="black", label="none"),
+                   Patch(color=_NO_DIRECTION_GREY, label="no direction")]
+        if light.secondary is not None:
+            handles.insert(1, Patch(color=light.secondary.rgb, label="secondary"))
+        if light.lobe is not None:
+            a = math.degrees(light.lobe.horizontal_width / 2)
+            b = math.degrees(light.lobe.vertical_width / 2)
+            for axes in (seen_axes, intensity_axes):
+                axes.plot([-a, a, a, -a, -a], [-b, -b, b, b, -b], color="tab:orange", linewidth=1.2)
+            handles.append(Line2D([], [], color="tab:orange", label="lobe edge (|h| = a, |v| = b)"))
         for axes in (seen_axes, intensity_axes):
-            axes.plot([-a, a, a, -a, -a], [-b, -b, b, b, -b], color="tab:orange", linewidth=1.2)
-        handles.append(Line2D([], [], color="tab:orange", label="lobe edge (|h| = a, |v| = b)"))
-    for axes in (seen_axes, intensity_axes):
-        axes.set_xlim(-deg, deg)
-        axes.set_ylim(-deg, deg)
-        axes.set_xlabel("h (degrees)")
-        axes.set_ylabel("v (degrees)")
-    seen_axes.legend(handles=handles, loc="lower left", fontsize="small", framealpha=0.8)
-    figure.suptitle(_caption(light))
-    write_with(path, lambda tmp: figure.savefig(tmp, format=fmt, dpi=110))
+            axes.set_xlim(-deg, deg)
+            axes.set_ylim(-deg, deg)
+            axes.set_xlabel("h (degrees)")
+            axes.set_ylabel("v (degrees)")
+        seen_axes.legend(handles=handles, loc="lower left", fontsize="small", framealpha=0.8)
+        # The light's id, drawn as it is: not read as mathtext, where ``$...$`` is a formula (``$\foo$`` made the
+        # parser fail, ``$x^2$`` was drawn as x squared).
+        figure.suptitle(_caption(light), parse_math=False, usetex=False)
+        write_with(path, lambda tmp: figure.savefig(tmp, format=fmt, dpi=110), force=force)
 
 
 def _caption(light: Light) -> str:

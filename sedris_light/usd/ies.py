@@ -31,18 +31,22 @@ Conventions
 """
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import math
 import os
+import shutil
+import tempfile
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterable, Sequence
+from typing import Callable, Iterable, Iterator, Sequence
 
 import numpy as np
 
 from .. import atomic
 from ..errors import OutputError
 from ..lights import Light
+from ..paths import shown
 from .errors import UsdExportError
 
 #: Grid steps tried, coarse to fine, in degrees (each divides 180 and 360).
@@ -271,33 +275,157 @@ def render_ies(profile: IesProfile) -> str:
     return "\r\n".join(lines) + "\r\n"
 
 
-def write_ies(lights: Iterable[Light], tolerance: float, folder: str | os.PathLike) -> list[Path | None]:
+def write_ies(lights: Iterable[Light], tolerance: float, folder: str | os.PathLike, *,
+              force: bool = False) -> list[Path | None]:
     """Write one profile per distinct lobe of ``lights`` into ``folder`` (created if missing).
 
-    Returns, for each light in order, the path of its profile (None for an omnidirectional light). Each file is
-    written atomically; a file that already holds the same text is left alone.
+    Returns, for each light in order, the path of its profile (None for an omnidirectional light). All or none:
+    see :class:`StagedProfiles`; a file that already holds the same text is left alone.
     """
-    folder = Path(folder)
+    with StagedProfiles(list(lights), tolerance, folder, force=force) as staged:
+        staged.commit()
+    return staged.paths
+
+
+class StagedProfiles:
+    """The profiles of some lights, written into a temporary folder beside ``folder`` and moved into it only by
+    :meth:`commit`: a run that fails (a profile that cannot be made, the stage that cannot be written) leaves
+    neither the folder nor any profile behind, like every other output.
+
+    Use as a context manager. On entry every profile is computed and written to the temporary folder, and
+    :attr:`paths` gives each light's profile where it will be (None for an omnidirectional light). :meth:`commit`
+    moves them in: the whole temporary folder is renamed into place when ``folder`` does not exist yet, else file
+    by file (an identical file is left alone; one that differs is set aside until the block ends). Leaving the
+    block with an exception, after a commit too, undoes it: the files it added are removed, those it replaced put
+    back, the folder removed if it made it. Leaving it normally keeps them. An existing profile that must be
+    replaced and is read-only is refused before anything is written, unless ``force``.
+    """
+
+    def __init__(self, lights: Sequence[Light], tolerance: float, folder: str | os.PathLike, *,
+                 force: bool = False):
+        self.lights = lights
+        self.tolerance = tolerance
+        self.folder = Path(folder)
+        self.force = force
+        self.paths: list[Path | None] = []
+        self._texts: dict[Path, str] = {}   # final path -> text, for the files that are not there already
+        self._staging: Path | None = None
+        self._created_folder = False
+        self._added: list[Path] = []
+        self._replaced: list[tuple[Path, Path]] = []  # (final path, where its old file was set aside)
+
+    def __enter__(self) -> "StagedProfiles":
+        texts_by_parameters: dict[ProfileParameters, Path] = {}
+        for light in self.lights:
+            if light.lobe is None:
+                self.paths.append(None)
+                continue
+            parameters = ProfileParameters.of(light)
+            path = texts_by_parameters.get(parameters)
+            if path is None:
+                path = self.folder / parameters.file_name()
+                text = render_ies(ies_profile(parameters, self.tolerance))
+                if not _holds(path, text):
+                    self._texts[path] = text
+                texts_by_parameters[parameters] = path
+            self.paths.append(path)
+        self._check_folder()
+        if self._texts:
+            self._stage()
+        return self
+
+    def _check_folder(self) -> None:
+        name = shown(self.folder)
+        if self.folder.exists() and not self.folder.is_dir():
+            raise OutputError(f"cannot create the IES folder {name}: it exists and is not a folder", path=name)
+        parent = self.folder.parent
+        if not parent.is_dir():
+            raise OutputError(f"cannot create the IES folder {name}: folder {shown(parent)} does not exist",
+                              path=name)
+        if self.folder.is_dir():  # profiles of an earlier run there, which these would replace
+            for path in self._texts:
+                atomic.check_target(path, force=self.force)
+
+    def _stage(self) -> None:
+        prefix, suffix = atomic.temporary_affixes(self.folder.name, ".tmp", self.folder.parent)
+        try:
+            with atomic.signals_held():  # its name known before a Ctrl-C can act, so that it is always removed
+                self._staging = Path(tempfile.mkdtemp(prefix=prefix, suffix=suffix, dir=self.folder.parent))
+            mode = _default_mode()
+            for path, text in self._texts.items():
+                staged = self._staging / path.name
+                with open(staged, "w", encoding="ascii", newline="") as fh:
+                    fh.write(text)
+                    fh.flush()
+                    os.fsync(fh.fileno())
+                os.chmod(staged, mode)
+            os.chmod(self._staging, mode | (mode & 0o444) >> 2)  # a folder: x wherever r
+        except OSError as exc:
+            self._discard()
+            raise OutputError(f"cannot write the IES folder {shown(self.folder)}: {atomic.os_reason(exc)}",
+                              path=shown(self.folder)) from None
+
+    def commit(self) -> None:
+        """Move the profiles into ``folder``."""
+        if self._staging is None:
+            return
+        try:
+            with atomic.signals_held():  # all of it or, on error, none: a Ctrl-C acts once it is consistent
+                if not self.folder.exists():
+                    os.rename(self._staging, self.folder)
+                    self._staging = None
+                    self._created_folder = True
+                    self._added = list(self._texts)
+                    return
+                for path in self._texts:
+                    if os.path.lexists(path):
+                        aside = self._staging / f"{path.name}.old"
+                        os.rename(path, aside)
+                        self._replaced.append((path, aside))
+                    else:
+                        self._added.append(path)
+                    os.rename(self._staging / path.name, path)
+        except OSError as exc:
+            self._undo()
+            raise OutputError(f"cannot write the IES folder {shown(self.folder)}: {atomic.os_reason(exc)}",
+                              path=shown(self.folder)) from None
+
+    def __exit__(self, exc_type, exc, tb) -> bool:
+        with atomic.signals_held():
+            if exc_type is not None:
+                self._undo()
+            self._discard()
+        return False
+
+    def _undo(self) -> None:
+        for path in self._added:
+            with contextlib.suppress(OSError):
+                path.unlink()
+        for path, aside in self._replaced:
+            with contextlib.suppress(OSError):
+                os.replace(aside, path)
+        if self._created_folder:
+            with contextlib.suppress(OSError):
+                self.folder.rmdir()
+        self._added, self._replaced, self._created_folder = [], [], False
+
+    def _discard(self) -> None:
+        if self._staging is not None:
+            shutil.rmtree(self._staging, ignore_errors=True)
+            self._staging = None
+
+
+def _holds(path: Path, text: str) -> bool:
     try:
-        folder.mkdir(exist_ok=True)
-    except OSError as exc:
-        raise OutputError(f"cannot create the IES folder {folder}: {exc.strerror}", path=str(folder)) from None
-    written: dict[ProfileParameters, Path] = {}
-    result: list[Path | None] = []
-    for light in lights:
-        if light.lobe is None:
-            result.append(None)
-            continue
-        parameters = ProfileParameters.of(light)
-        path = written.get(parameters)
-        if path is None:
-            path = folder / parameters.file_name()
-            text = render_ies(ies_profile(parameters, tolerance))
-            if not (path.is_file() and path.read_text(encoding="ascii", errors="replace") == text):
-                atomic.write_text(path, text)
-            written[parameters] = path
-        result.append(path)
-    return result
+        return path.is_file() and path.read_text(encoding="ascii", errors="replace") == text
+    except OSError:
+        return False
+
+
+def _default_mode() -> int:
+    umask = os.umask(0)
+    os.umask(umask)
+    return 0o666 & ~umask
 
 
 @dataclass(frozen=True)
@@ -307,10 +435,20 @@ class IesFiles:
     by_light: dict[tuple[int, int], Path]
 
 
-def write_ies_profiles(groups: Sequence, tolerance: float, folder: str | os.PathLike) -> IesFiles:
-    """:func:`write_ies` over the lights of every group (one file per distinct lobe across the whole stage)."""
+@contextlib.contextmanager
+def staged_ies_profiles(groups: Sequence, tolerance: float, folder: str | os.PathLike, *,
+                        force: bool = False) -> Iterator[tuple[IesFiles, Callable[[], None]]]:
+    """:class:`StagedProfiles` over the lights of every group (one file per distinct lobe across the whole stage):
+    yields the files and the commit to call once the stage is complete, just before it is renamed into place."""
     lights = [(gi, li, light) for gi, group in enumerate(groups) for li, light in enumerate(group.lights)]
-    paths = write_ies([light for _, _, light in lights], tolerance, folder)
-    by_light = {(gi, li): path for (gi, li, _), path in zip(lights, paths) if path is not None}
-    files = tuple(dict.fromkeys(by_light.values()))
-    return IesFiles(files=files, by_light=by_light)
+    with StagedProfiles([light for _, _, light in lights], tolerance, folder, force=force) as staged:
+        by_light = {(gi, li): path for (gi, li, _), path in zip(lights, staged.paths) if path is not None}
+        yield IesFiles(files=tuple(dict.fromkeys(by_light.values())), by_light=by_light), staged.commit
+
+
+def write_ies_profiles(groups: Sequence, tolerance: float, folder: str | os.PathLike, *,
+                       force: bool = False) -> IesFiles:
+    """:func:`write_ies` over the lights of every group, committed at once."""
+    with staged_ies_profiles(groups, tolerance, folder, force=force) as (files, commit):
+        commit()
+    return files

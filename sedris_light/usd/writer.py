@@ -32,6 +32,8 @@ the Usd API would author.
 """
 from __future__ import annotations
 
+import contextlib
+
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -94,7 +96,7 @@ GroupLike = Union[LightGroup, tuple[str, str, Sequence[Light]]]
 def write_stage(groups: Iterable[GroupLike], target: str | os.PathLike, *, sources: Sequence[str], version: str,
                 samples: SamplesSource | None = None, ies_tolerance: float | None = None,
                 ies_folder: str | os.PathLike | None = None,
-                scale_intensity_by_candela: bool = False) -> StageSummary:
+                scale_intensity_by_candela: bool = False, force: bool = False) -> StageSummary:
     """Write the lights of ``groups`` (one per input transmittal) to the stage ``target`` (.usda or .usdc).
 
     ``groups``: :class:`LightGroup` objects or ``(name, srf, lights)`` tuples, all of one SRF.
@@ -102,9 +104,10 @@ def write_stage(groups: Iterable[GroupLike], target: str | os.PathLike, *, sourc
     ``samples``: see :data:`SamplesSource`; lights without samples get no ``sedris:samples:*`` attributes.
     ``ies_tolerance``: when given, write one IES profile per distinct lobe (:mod:`sedris_light.usd.ies`) into
     ``ies_folder`` (default ``<target stem>_ies`` beside the target) and reference it from the lights. The
-    profiles are written first, each atomically, so the stage never references a missing file; a failure after
-    them leaves them in place (they are outputs, not temporary files).
+    profiles are written to a temporary folder first and moved into place just before the stage is, so the stage
+    never references a missing file, and a failed run leaves no profile behind.
     ``scale_intensity_by_candela``: ``inputs:intensity`` = full intensity x candela_value when candela_value > 0.
+    ``force``: replace a read-only target (and read-only profiles), which are refused otherwise.
 
     The write is atomic: the stage goes to a temporary file beside ``target``, renamed into place at the end. Raises
     :class:`~sedris_light.errors.OutputError` for a bad target (other suffix, a folder, a missing folder) and
@@ -115,24 +118,28 @@ def write_stage(groups: Iterable[GroupLike], target: str | os.PathLike, *, sourc
     if suffix not in SUFFIXES:
         raise OutputError(f"cannot write {target_path}: a stage's name must end in .usda or .usdc",
                           path=str(target_path))
-    atomic.check_target(target_path)
+    atomic.check_target(target_path, force=force)
     group_list = [_as_group(g) for g in groups]
     srf = _common_srf(group_list)
 
-    ies_files: tuple[Path, ...] = ()
-    ies_assets: dict[tuple[int, int], str] = {}
-    if ies_tolerance is not None:
-        from .ies import write_ies_profiles
-        folder = Path(ies_folder) if ies_folder is not None else target_path.parent / f"{target_path.stem}_ies"
-        profiles = write_ies_profiles(group_list, ies_tolerance, folder)
-        ies_files = tuple(profiles.files)
-        ies_assets = {key: _relative_asset(path, target_path.parent) for key, path in profiles.by_light.items()}
+    with contextlib.ExitStack() as staged:
+        ies_files: tuple[Path, ...] = ()
+        ies_assets: dict[tuple[int, int], str] = {}
+        commit_profiles = None
+        if ies_tolerance is not None:
+            from .ies import staged_ies_profiles
+            folder = Path(ies_folder) if ies_folder is not None else target_path.parent / f"{target_path.stem}_ies"
+            profiles, commit_profiles = staged.enter_context(
+                staged_ies_profiles(group_list, ies_tolerance, folder, force=force))
+            ies_files = tuple(profiles.files)
+            ies_assets = {key: _relative_asset(path, target_path.parent) for key, path in profiles.by_light.items()}
 
-    layer = Sdf.Layer.CreateAnonymous(suffix)
-    group_paths = author_layer(layer, group_list, srf=srf, sources=sources, version=version,
-                               samples=_samples_lookup(samples), ies_assets=ies_assets,
-                               scale_intensity_by_candela=scale_intensity_by_candela)
-    atomic.write_with(target_path, lambda tmp: _export(layer, tmp, target_path))
+        layer = Sdf.Layer.CreateAnonymous(suffix)
+        group_paths = author_layer(layer, group_list, srf=srf, sources=sources, version=version,
+                                   samples=_samples_lookup(samples), ies_assets=ies_assets,
+                                   scale_intensity_by_candela=scale_intensity_by_candela)
+        atomic.write_with(target_path, lambda tmp: _export(layer, tmp, target_path), force=force,
+                          before_replace=commit_profiles)
     return StageSummary(target=target_path, light_count=sum(len(g.lights) for g in group_list),
                         group_paths=tuple(group_paths), ies_files=ies_files)
 
