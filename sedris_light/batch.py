@@ -7,18 +7,21 @@ and only results travel back — issues, never models — so each worker holds o
 """
 from __future__ import annotations
 
-import contextlib
+import fnmatch
+import functools
 import glob
 import os
-import threading
+import signal
 import traceback
-from concurrent.futures import Executor, InvalidStateError, ProcessPoolExecutor
+from concurrent.futures import Executor
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Iterable, Sequence
 
 from .api import DEFAULT_MAX_BYTES, check_file
 from .issues import Issue, make_issue
+from .paths import shown
+from .workers import ATTEMPTS, run_pool
 
 _GLOB_CHARS = frozenset("*?[")
 _SUFFIXES = (".json", ".xml")
@@ -36,7 +39,11 @@ class ValidateOptions:
 
 @dataclass(frozen=True)
 class BatchInput:
-    """One file to check, or an input that found nothing (its issue is then the result)."""
+    """One file to check, or an input that found nothing (its issue is then the result).
+
+    ``path`` is the name to open (a file name that is not UTF-8 holds surrogate escapes); results show it with
+    :func:`sedris_light.paths.shown`.
+    """
     path: str
     problem: Issue | None = None
 
@@ -79,44 +86,172 @@ class Report:
         return {"files": [f.to_dict() for f in self.files], "errors": self.errors, "warnings": self.warnings}
 
 
-def expand_inputs(inputs: Iterable[str]) -> list[BatchInput]:
+def expand_inputs(inputs: Iterable[str | bytes | os.PathLike]) -> list[BatchInput]:
     """Files as given; folders searched recursively for *.json and *.xml; quoted globs expanded.
 
     A folder's (or glob's) files are sorted by their path as a string. A name that is neither an existing path
-    nor a glob stays as given, so that its check reports it missing.
+    nor a glob stays as given, so that its check reports it missing. A folder inside that cannot be listed is an
+    input of its own whose issue says so (``path-unreadable``), in its place in that order. Symbolic links to
+    folders are not followed below a folder or a glob's ``**`` (they can make loops); links to files are.
+    Names need not be UTF-8 (bytes, or ``str`` from ``surrogateescape``).
     """
     found: list[BatchInput] = []
     for given in inputs:
+        given = os.fsdecode(given)
         if os.path.isdir(given):
-            files = sorted(str(p) for p in Path(given).rglob("*")
-                           if p.suffix.lower() in _SUFFIXES and p.is_file())
-            if not files:
-                found.append(BatchInput(given, make_issue("no-transmittals", f"folder {given} holds no *.json or "
-                                                          "*.xml file", "")))
-            found.extend(BatchInput(f) for f in files)
+            entries = _folder_inputs(given)
+            if not entries:
+                found.append(BatchInput(given, make_issue("no-transmittals", f"folder {shown(given)} holds no "
+                                                          "*.json or *.xml file", "")))
+            found.extend(entries)
         elif not os.path.exists(given) and _GLOB_CHARS & set(given):
-            files = sorted(p for p in glob.glob(given, recursive=True) if os.path.isfile(p))
-            if not files:
-                found.append(BatchInput(given, make_issue("no-transmittals", f"no file matches {given}", "")))
-            found.extend(BatchInput(f) for f in files)
+            entries = _glob_inputs(given)
+            if not any(e.problem is None for e in entries):
+                found.append(BatchInput(given, make_issue("no-transmittals", f"no file matches {shown(given)}",
+                                                          "")))
+            found.extend(entries)
         else:
             found.append(BatchInput(given))
+    return found
+
+
+def _unreadable(folder: str, exc: OSError) -> BatchInput:
+    return BatchInput(folder, make_issue("path-unreadable", f"cannot list the folder {shown(folder)}: "
+                                         f"{exc.strerror or exc}; its files are not checked", ""))
+
+
+def _listing(folder: str, problems: list[BatchInput]) -> list[os.DirEntry]:
+    """The entries of ``folder`` ("" is the current one); one that cannot be listed is added to ``problems``."""
+    try:
+        with os.scandir(folder or ".") as entries:
+            return list(entries)
+    except (FileNotFoundError, NotADirectoryError):  # gone meanwhile, or a glob's literal part that is no folder
+        return []
+    except OSError as exc:
+        problems.append(_unreadable(folder or ".", exc))
+        return []
+
+
+def _folder_inputs(given: str) -> list[BatchInput]:
+    # Paths spelt as pathlib spells them (``./a/`` is ``a``), as the folder form always has.
+    root = str(Path(given))
+    files: list[BatchInput] = []
+    problems: list[BatchInput] = []
+    stack = [root]
+    while stack:
+        folder = stack.pop()
+        for entry in _listing(folder, problems):
+            path = entry.name if folder == "." else os.path.join(folder, entry.name)
+            if _is_real_dir(entry):
+                stack.append(path)
+            elif os.path.splitext(entry.name)[1].lower() in _SUFFIXES and _is_file(entry):
+                files.append(BatchInput(path))
+    return sorted(files + problems, key=lambda item: item.path)
+
+
+def _is_real_dir(entry: os.DirEntry) -> bool:
+    try:
+        return entry.is_dir(follow_symlinks=False)
+    except OSError:
+        return False
+
+
+def _is_file(entry: os.DirEntry) -> bool:
+    try:
+        return entry.is_file()
+    except OSError:
+        return False
+
+
+def _glob_inputs(pattern: str) -> list[BatchInput]:
+    """glob.glob(pattern, recursive=True), files only, but ``**`` does not go into links to folders (where
+    glob.glob follows a link to a parent folder for ever) and a folder it cannot list is reported."""
+    problems: list[BatchInput] = []
+    if pattern.startswith(os.sep):
+        bases, parts = [os.sep], pattern.lstrip(os.sep).split(os.sep)
+    else:
+        bases, parts = [""], pattern.split(os.sep)
+    parts = [part for part in parts if part]
+    for position, part in enumerate(parts):
+        last = position == len(parts) - 1
+        matched: list[str] = []
+        if part == "**":
+            for base in bases:
+                matched.extend(_below(base, problems, files_too=last))
+        elif glob.has_magic(part):
+            for base in bases:
+                for entry in _listing(base, problems):
+                    if entry.name.startswith(".") and not part.startswith("."):
+                        continue  # as glob: a wildcard does not match a hidden name
+                    if fnmatch.fnmatchcase(entry.name, part) and (last or _is_dir(entry)):
+                        matched.append(os.path.join(base, entry.name))
+        else:
+            matched = [os.path.join(base, part) for base in bases]
+        bases = list(dict.fromkeys(matched))
+    files = [BatchInput(path) for path in bases if os.path.isfile(path)]
+    unique_problems = list({p.path: p for p in problems}.values())
+    return sorted(files + unique_problems, key=lambda item: item.path)
+
+
+def _is_dir(entry: os.DirEntry) -> bool:
+    try:
+        return entry.is_dir()
+    except OSError:
+        return False
+
+
+def _below(base: str, problems: list[BatchInput], *, files_too: bool) -> list[str]:
+    """What ``**`` matches under ``base``: the folder itself and every folder below (not hidden, not through a
+    link), and with ``files_too`` every name in them."""
+    found = [base]
+    stack = [base]
+    while stack:
+        folder = stack.pop()
+        for entry in _listing(folder, problems):
+            if entry.name.startswith("."):
+                continue
+            path = os.path.join(folder, entry.name)
+            if _is_real_dir(entry):
+                found.append(path)
+                stack.append(path)
+            elif files_too:
+                found.append(path)
     return found
 
 
 def check_one(item: BatchInput, options: ValidateOptions) -> FileResult:
     """The result for one input; an unexpected exception becomes that file's internal-error issue."""
     if item.problem is not None:
-        return summarise(item.path, [item.problem], options)
+        return summarise(shown(item.path), [item.problem], options)
     try:
         issues = check_file(item.path, options.max_bytes).issues
     except Exception as exc:  # a bug in the checker must not stop the batch
         message = f"internal error while checking this file: {type(exc).__name__}: {exc}"
         if options.verbose:
             message += "\n" + traceback.format_exc()
-        return replace(summarise(item.path, [make_issue("internal-error", message, "")], options),
-                       internal_error=True)
-    return summarise(item.path, issues, options)
+        return _internal_error(item, message, options)
+    return summarise(shown(item.path), issues, options)
+
+
+def _internal_error(item: BatchInput, message: str, options: ValidateOptions) -> FileResult:
+    return replace(summarise(shown(item.path), [make_issue("internal-error", message, "")], options),
+                   internal_error=True)
+
+
+def _worker_died(options: ValidateOptions, item: BatchInput, exitcode: int | None) -> FileResult:
+    if exitcode is None:
+        how = "the process checking it died, and no process could be started to try again"
+    else:
+        if exitcode < 0:
+            try:
+                ended = f"was killed by {signal.Signals(-exitcode).name}"
+            except ValueError:
+                ended = f"was killed by signal {-exitcode}"
+        else:
+            ended = f"ended with exit code {exitcode}"
+        how = f"the process checking it {ended}, {ATTEMPTS} times (the last in a fresh process)"
+    hint = " (out of memory?)" if exitcode == -signal.SIGKILL else ""
+    return _internal_error(item, f"internal error while checking this file: {how}{hint}", options)
 
 
 def summarise(path: str, issues: Sequence[Issue], options: ValidateOptions) -> FileResult:
@@ -129,76 +264,43 @@ def summarise(path: str, issues: Sequence[Issue], options: ValidateOptions) -> F
     return FileResult(path, ok, tuple(shown), len(kept) - len(shown), errors, warnings)
 
 
-def _check_for_pool(args: tuple[BatchInput, ValidateOptions]) -> FileResult:
-    return check_one(*args)
+def pool_size(jobs: int | None, n_files: int) -> int:
+    """Worker processes for ``n_files``: ``jobs`` (default: the CPU count) but never more than there are files."""
+    wanted = (os.cpu_count() or 1) if jobs is None else jobs
+    return max(1, min(wanted, n_files))
 
 
 def default_jobs(n_files: int) -> int:
-    return 1 if n_files < 2 else max(1, min(os.cpu_count() or 1, n_files))
-
-
-def _worker_signals() -> None:
-    """In a pool worker: Ctrl-C is the parent's to handle (it stops the workers), and SIGTERM simply ends the
-    worker (not the command line's handler, inherited through fork, which would print a traceback)."""
-    import signal
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    return pool_size(None, n_files)
 
 
 def run_batch(items: Sequence[BatchInput], options: ValidateOptions, *, jobs: int | None = None,
               executor: Executor | None = None, progress=None) -> Report:
     """Check every input, results in input order whatever the executor.
 
-    ``executor``: any concurrent.futures.Executor; otherwise a process pool is started only when there are
-    several files and ``jobs`` > 1. ``progress``: called with each result as it arrives (in order).
+    ``executor``: any concurrent.futures.Executor; otherwise worker processes (:mod:`sedris_light.workers`) are
+    started only when there are several files and ``jobs`` > 1, at most one a file. A worker killed on a file
+    (the OOM killer) costs only that file, an internal-error issue after it was tried once more; when no process
+    can be started the files are checked in this one. ``progress``: called with each result as it arrives (in
+    order).
     """
     report = Report()
-    jobs = default_jobs(len(items)) if jobs is None else jobs
-    if executor is None and (jobs <= 1 or len(items) < 2):
-        results: Iterable[FileResult] = (check_one(item, options) for item in items)
-        _collect(report, results, progress)
+    if executor is not None:
+        futures = [executor.submit(check_one, item, options) for item in items]
+        _collect(report, (f.result() for f in futures), progress)
         return report
-    own = executor is None
-    pool = executor or ProcessPoolExecutor(max_workers=jobs, initializer=_worker_signals)
+    size = pool_size(jobs, len(items))
+    if size <= 1:
+        _collect(report, (check_one(item, options) for item in items), progress)
+        return report
+    chunk = max(1, min(64, len(items) // (4 * size)))
+    results = run_pool(items, functools.partial(check_one, options=options),
+                       functools.partial(_worker_died, options), size=size, chunk=chunk)
     try:
-        chunk = max(1, min(64, len(items) // (4 * max(jobs, 1)) or 1))
-        if isinstance(pool, ProcessPoolExecutor):
-            results = pool.map(_check_for_pool, ((item, options) for item in items), chunksize=chunk)
-        else:
-            results = (f.result() for f in [pool.submit(check_one, item, options) for item in items])
         _collect(report, results, progress)
-    except KeyboardInterrupt:
-        if own:  # Ctrl-C: stop the workers now, not after the files they hold (that took up to 15 s)
-            workers = getattr(pool, "_processes", None) or {}  # pid -> Process (no public way before 3.14)
-            with _cancelled_futures_quiet():
-                for process in list(workers.values()):
-                    process.terminate()
-                pool.shutdown(wait=True, cancel_futures=True)
-            own = False
-        raise
     finally:
-        if own:
-            pool.shutdown(wait=True, cancel_futures=True)
+        results.close()  # the workers stopped now (Ctrl-C: at once), not whenever the generator is collected
     return report
-
-
-@contextlib.contextmanager
-def _cancelled_futures_quiet():
-    """While a broken pool is shut down, drop the InvalidStateError its manager thread may raise.
-
-    With the workers gone, the manager fails every pending future; on Python 3.11 failing one that pool.map had
-    already cancelled raises InvalidStateError in that thread, which would print a traceback (a few runs in ten).
-    """
-    previous = threading.excepthook
-
-    def hook(args):
-        if not isinstance(args.exc_value, InvalidStateError):
-            previous(args)
-    threading.excepthook = hook
-    try:
-        yield
-    finally:
-        threading.excepthook = previous
 
 
 def _collect(report: Report, results: Iterable[FileResult], progress) -> None:

@@ -31,6 +31,7 @@ CODES: dict[str, Code] = _codes(
     ("file-empty", "error", "file", "The input is empty."),
     ("file-too-large", "error", "file", "The input is larger than the size limit (`--max-bytes`); it is refused before it is read."),
     ("no-transmittals", "error", "file", "A folder or glob given as input holds no `*.json` or `*.xml` file."),
+    ("path-unreadable", "error", "file", "A folder inside a folder or glob given as input cannot be listed (permissions); the files in it are not checked."),
     ("encoding-invalid", "error", "file", "The file is not valid UTF-8."),
     ("format-unknown", "error", "file", "The file is neither JSON nor XML (judged by its suffix, else by its first character)."),
     ("json-syntax", "error", "file", "The JSON does not parse; line and column say where."),

@@ -37,7 +37,7 @@ def test_every_rule_has_a_failing_case():
     from sedris_light.issues import CODES
     exercised = {code for case in EXPECTED.values() for code, _ in case["issues"]}
     not_from_a_single_file = {"file-not-found", "file-unreadable", "file-empty", "file-too-large",
-                              "no-transmittals", "format-unknown", "internal-error", "xml-content",
+                              "no-transmittals", "path-unreadable", "format-unknown", "internal-error", "xml-content",
                               "nesting-too-deep"}
     missing = set(CODES) - exercised - not_from_a_single_file
     assert not missing, f"codes without a case: {sorted(missing)}"
