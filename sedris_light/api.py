@@ -12,14 +12,16 @@ import stat
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
+from typing import BinaryIO
 
 from . import formats
 from .build import build
-from .errors import InvalidTransmittal
+from .errors import InvalidTransmittal, SedrisLightError
 from .formats import ReadFailure
 from .issues import Issue, make_issue
 from .lights import Light
 from .model import Transmittal
+from .paths import shown
 
 #: Inputs larger than this are refused before they are read (``--max-bytes``); 100,000 lights take ~120 MB.
 DEFAULT_MAX_BYTES = 1 << 30
@@ -41,29 +43,97 @@ class Loaded:
         return resolve_lights(self.transmittal) if self.transmittal is not None else []
 
 
-def read_input(path: str | os.PathLike, max_bytes: int = DEFAULT_MAX_BYTES) -> bytes:
-    """The bytes of an input file, or ReadFailure (missing, unreadable, empty, too large) — checked before reading."""
-    name = str(path)
+class InputReadError(ReadFailure, SedrisLightError):
+    """An input that cannot be read (missing, unreadable, empty, too large): a library error with its issue."""
+
+    def __init__(self, issue: Issue, name: str):
+        SedrisLightError.__init__(self, issue.message, path=name, code=issue.code)
+        self.issue = issue
+
+    def located(self) -> str:
+        return self.message  # it names the input already
+
+
+def read_input(source: str | bytes | os.PathLike | BinaryIO, max_bytes: int = DEFAULT_MAX_BYTES, *,
+               name: str | None = None) -> bytes:
+    """The bytes of an input, never more than ``max_bytes`` of them; :class:`InputReadError` (a
+    :class:`~sedris_light.errors.SedrisLightError` and a ReadFailure) when it is missing, unreadable, empty or too
+    large.
+
+    ``source``: a path (a regular file, checked by its size before it is read; a FIFO or device, read up to the
+    limit), or an open binary stream (``sys.stdin.buffer``, a socket's file, io.BytesIO; a text stream is read
+    through its ``buffer``), read from where it stands and left open. ``name``: what messages call it (by default
+    the path, or the stream's ``name``, else ``<stream>``).
+    """
+    if hasattr(source, "read"):
+        stream = getattr(source, "buffer", source)
+        label = name if name is not None else _stream_name(source)
+        return _checked(_read_stream(stream, label, max_bytes), label)
+    label = name if name is not None else shown(source)
     try:
-        st = os.stat(path)
+        st = os.stat(source)
     except FileNotFoundError:
-        raise ReadFailure(make_issue("file-not-found", f"no such file: {name}", "")) from None
+        raise InputReadError(make_issue("file-not-found", f"no such file: {label}", ""), label) from None
     except OSError as exc:
-        raise ReadFailure(make_issue("file-unreadable", f"cannot read {name}: {exc.strerror}", "")) from None
+        raise InputReadError(make_issue("file-unreadable", f"cannot read {label}: {exc.strerror}", ""),
+                             label) from None
     if stat.S_ISDIR(st.st_mode):
-        raise ReadFailure(make_issue("file-unreadable", f"{name} is a folder, not a file", ""))
+        raise InputReadError(make_issue("file-unreadable", f"{label} is a folder, not a file", ""), label)
     if stat.S_ISREG(st.st_mode) and st.st_size > max_bytes:
-        raise ReadFailure(make_issue("file-too-large", f"{name} is {st.st_size} bytes, over the limit of "
-                                     f"{max_bytes} bytes (raise it with --max-bytes)", ""))
+        raise _too_large(label, max_bytes, st.st_size)
     try:
-        with open(path, "rb") as fh:
+        with open(source, "rb") as fh:
             data = _read_limited(fh, st.st_size + 1 if stat.S_ISREG(st.st_mode) else _CHUNK, max_bytes)
     except OSError as exc:
-        raise ReadFailure(make_issue("file-unreadable", f"cannot read {name}: {exc.strerror}", "")) from None
+        raise InputReadError(make_issue("file-unreadable", f"cannot read {label}: {exc.strerror}", ""),
+                             label) from None
     if data is None:
-        raise ReadFailure(make_issue("file-too-large", f"{name} is over the limit of {max_bytes} bytes", ""))
+        raise _too_large(label, max_bytes)
+    return _checked(data, label)
+
+
+def _stream_name(stream) -> str:
+    name = getattr(stream, "name", None)
+    return shown(name) if isinstance(name, (str, bytes)) else "<stream>"
+
+
+def _read_stream(stream, label: str, max_bytes: int) -> bytes:
+    try:
+        fd = stream.fileno()
+        st = os.fstat(fd)
+    except (OSError, AttributeError, ValueError):  # io.BytesIO and the like have no descriptor
+        st = None
+    if st is not None and stat.S_ISREG(st.st_mode):
+        try:
+            remaining = st.st_size - stream.tell()
+        except OSError:
+            remaining = st.st_size
+        if remaining > max_bytes:
+            raise _too_large(label, max_bytes, remaining)
+        first = max(remaining, 0) + 1
+    else:
+        first = _CHUNK
+    try:
+        data = _read_limited(stream, first, max_bytes)
+    except OSError as exc:
+        raise InputReadError(make_issue("file-unreadable", f"cannot read {label}: {exc.strerror}", ""),
+                             label) from None
+    if data is None:
+        raise _too_large(label, max_bytes)
+    if not isinstance(data, (bytes, bytearray)):
+        raise TypeError(f"read_input needs a binary stream, not one that reads {type(data).__name__}")
+    return bytes(data)
+
+
+def _too_large(label: str, max_bytes: int, size: int | None = None) -> InputReadError:
+    what = f"is {size} bytes, over" if size is not None else "is over"
+    return InputReadError(make_issue("file-too-large", f"{label} {what} the limit of {max_bytes} bytes (raise it "
+                                     "with --max-bytes)", ""), label)
+
+
+def _checked(data: bytes, label: str) -> bytes:
     if not data.strip(b" \t\r\n\xef\xbb\xbf"):
-        raise ReadFailure(make_issue("file-empty", f"{name} is empty", ""))
+        raise InputReadError(make_issue("file-empty", f"{label} is empty", ""), label)
     return data
 
 
@@ -76,7 +146,7 @@ def _read_limited(fh, first: int, max_bytes: int) -> bytes | None:
     Never ``read(max_bytes + 1)`` in one call: Python allocates the whole buffer up front, so every input would
     reserve a gibibyte of address space (a MemoryError under ``ulimit -v`` or strict overcommit, even for a 1 kB
     file). A regular file is read in one call of its size (plus one byte, to see it grew since it was measured);
-    a FIFO or device, which has no size to check up front, in chunks.
+    a FIFO, device or stream, which has no size to check up front, in chunks.
     """
     chunks: list[bytes] = []
     total = 0
@@ -160,15 +230,15 @@ def load(path: str | os.PathLike, max_bytes: int = DEFAULT_MAX_BYTES) -> Loaded:
     """A usable transmittal, or InvalidTransmittal carrying every issue."""
     loaded = check_file(path, max_bytes)
     if not loaded.ok:
-        raise InvalidTransmittal(str(path), loaded.issues)
+        raise InvalidTransmittal(shown(path), loaded.issues)
     return loaded
 
 
-def write_tree(tree: dict, target: str | os.PathLike) -> None:
-    """Write a JSON-form tree as .json or .xml (by suffix), atomically."""
+def write_tree(tree: dict, target: str | os.PathLike, *, force: bool = False) -> None:
+    """Write a JSON-form tree as .json or .xml (by suffix), atomically; ``force`` replaces a read-only file."""
     from .atomic import write_bytes
     from .errors import OutputError
     suffix = Path(target).suffix.lower()
     if suffix not in (".json", ".xml"):
         raise OutputError(f"cannot write {target}: the output must end in .json or .xml", path=str(target))
-    write_bytes(target, formats.by_name(suffix[1:]).write(tree))
+    write_bytes(target, formats.by_name(suffix[1:]).write(tree), force=force)
