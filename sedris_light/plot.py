@@ -99,7 +99,8 @@ def plot_lobe(light: Light, path: str | os.PathLike, *, force: bool = False) -> 
         seen_axes.imshow(np.clip(seen, 0, 1), origin="lower", extent=box, interpolation="nearest")
         seen_axes.set_title("what an observer sees (colour x intensity)")
         masked = np.ma.masked_invalid(intensity)
-        image = intensity_axes.imshow(masked, origin="lower", extent=box, cmap=colormaps["viridis"].with_extremes(bad=_NO_DIRECTION_GREY), vmin=0.0,
+        cmap = colormaps["viridis"].with_extremes(bad=_NO_DIRECTION_GREY)
+        image = intensity_axes.imshow(masked, origin="lower", extent=box, cmap=cmap, vmin=0.0,
                                       vmax=max(1.0, float(np.nanmax(intensity)) if valid.any() else 1.0),
                                       interpolation="nearest")
         figure.colorbar(image, ax=intensity_axes, label="intensity")

@@ -8,15 +8,15 @@ once more in a fresh worker (the first death may have been another file's doing,
 that one dies too, the input's result is made by ``on_death``. The inputs the dead worker held after it are handed
 out again, and the pool goes on at full size.
 
-Results come back in input order. Workers are forked where the platform can (they start in milliseconds, without
-importing everything again); a pool whose workers cannot be started at all (a process limit, no memory to fork)
+Results come back in input order. On Linux workers are forked (they start in milliseconds, without importing
+everything again, and inherit the parent's state, test doubles included); a pool whose workers cannot be started at all (a process limit, no memory to fork)
 runs the inputs in this process instead, and one that can start only some of them carries on with those.
 """
 from __future__ import annotations
 
 import multiprocessing
-import os
 import signal
+import sys
 from collections import deque
 from dataclasses import dataclass, field
 from multiprocessing.connection import Connection, wait
@@ -28,7 +28,8 @@ ATTEMPTS = 2
 _GRACE = 5.0
 
 _STOPPING = {signal.SIGINT, signal.SIGTERM}
-_CONTEXT = multiprocessing.get_context("fork" if "fork" in multiprocessing.get_all_start_methods() else None)
+# fork on Linux only: elsewhere (macOS) the system libraries are not safe to use in a forked child.
+_CONTEXT = multiprocessing.get_context("fork" if sys.platform.startswith("linux") else None)
 
 
 @dataclass(eq=False)  # by identity: a worker is a key
@@ -77,7 +78,7 @@ class _Pool:
         process = _CONTEXT.Process(target=_serve, args=(child, self.work, inherited), daemon=True)
         # Ctrl-C and SIGTERM held off across the fork: the worker sets its own handlers first (a Ctrl-C meeting
         # the command line's handler in a worker would print a traceback), and the parent acts on it after.
-        held = signal.pthread_sigmask(signal.SIG_BLOCK, _STOPPING)
+        held = _block(_STOPPING)
         try:
             process.start()
         except (OSError, AssertionError):
@@ -87,7 +88,7 @@ class _Pool:
             child.close()
             return None
         finally:
-            signal.pthread_sigmask(signal.SIG_SETMASK, held)
+            _restore(held)
         child.close()  # so that the parent sees EOF once the worker is gone
         worker = _Worker(process, parent)
         self.workers.append(worker)
@@ -213,13 +214,27 @@ class _Pool:
         self.workers = []
 
 
+def _block(signals: set) -> set | None:
+    return signal.pthread_sigmask(signal.SIG_BLOCK, signals) if hasattr(signal, "pthread_sigmask") else None
+
+
+def _restore(mask: set | None) -> None:
+    if mask is not None:
+        signal.pthread_sigmask(signal.SIG_SETMASK, mask)
+
+
+def _unblock(signals: set) -> None:
+    if hasattr(signal, "pthread_sigmask"):  # the mask outlives fork and exec
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, signals)
+
+
 def _serve(conn: Connection, work: Callable[[Any], Any], inherited: list[Connection]) -> None:
     """A worker: ``work`` each input it is handed, sending back each result at once, until told to leave."""
     # Ctrl-C is the parent's to handle (it stops the workers); SIGTERM simply ends a worker (not the command
     # line's handler, inherited through fork, which would print a traceback).
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
-    signal.pthread_sigmask(signal.SIG_UNBLOCK, _STOPPING)
+    _unblock(_STOPPING)
     # The parent's ends of every pipe, this one's too, came along with the fork: held here, they would keep a
     # worker whose parent was killed waiting for input for ever instead of seeing the end of its pipe.
     for other in inherited:

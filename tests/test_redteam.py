@@ -17,13 +17,11 @@ import json
 import os
 import pwd
 import re
-import resource
 import shutil
 import signal
 import stat
 import subprocess
 import sys
-import tempfile
 import threading
 from pathlib import Path
 
