@@ -92,7 +92,7 @@ def to_stdout(output: str | None) -> bool:
 HOLD_BACK_BYTES = 8 << 20
 
 
-def write_pieces(pieces: Iterable[str], output: str | None) -> None:
+def write_pieces(pieces: Iterable[str], output: str | None, force: bool = False) -> None:
     """Text pieces to stdout (``output`` None or ``-``), or to a file, atomically (a failure part-way leaves no
     partial file). On stdout, the first :data:`HOLD_BACK_BYTES` are held until the end or until there are more;
     past that, a failure leaves what was written, and the exit code says it is incomplete."""
@@ -118,10 +118,10 @@ def write_pieces(pieces: Iterable[str], output: str | None) -> None:
         with open(tmp, "w", encoding="utf-8", newline="") as fh:
             for piece in pieces:
                 fh.write(piece)
-    write_with(output, write)
+    write_with(output, write, force=force)
 
 
-def write_data(data: bytes, output: str | None) -> None:
+def write_data(data: bytes, output: str | None, force: bool = False) -> None:
     """Bytes to stdout (``output`` None or ``-``) or to a file, atomically."""
     if to_stdout(output):
         binary = getattr(sys.stdout, "buffer", None)
@@ -133,7 +133,7 @@ def write_data(data: bytes, output: str | None) -> None:
         binary.flush()
         return
     from sedris_light.atomic import write_bytes
-    write_bytes(output, data)
+    write_bytes(output, data, force=force)
 
 
 def on_terminal() -> bool:
@@ -193,11 +193,3 @@ class Progress:
     def __exit__(self, *exc) -> bool:
         self.close()
         return False
-
-
-@contextlib.contextmanager
-def phase_line(phase: str, enabled: bool) -> Iterator[None]:
-    """A one-line ``phase…`` notice for a step that reports no progress of its own."""
-    if enabled:
-        click.echo(f"{phase}…", err=True)
-    yield

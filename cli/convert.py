@@ -1,15 +1,14 @@
 """``sedris-light convert``: the lights of one or many transmittals as one OpenUSD stage."""
 from __future__ import annotations
 
-import inspect
 from dataclasses import dataclass
 from pathlib import Path
 
 import click
 
 from . import firstrun
-from .common import STDIN_NAME, Progress, note, on_terminal, phase_line, plural, read_transmittals
-from .options import STDIO, AsciiFloat, InputOptions, common_options, input_options, need_input_format
+from .common import STDIN_NAME, Progress, note, on_terminal, plural, read_transmittals
+from .options import STDIO, AsciiFloat, InputOptions, common_options, force_option, input_options, need_input_format
 
 #: A stage with at least this many lights shows the writing and saving phases on a terminal.
 PROGRESS_MIN_LIGHTS = 1000
@@ -24,6 +23,20 @@ class ConvertOptions:
     ies_tolerance: float | None
     scale_by_candela: bool
     common: InputOptions
+    layout: str = "compact"
+    time_span: tuple[float, float] | None = None
+    animation: bool = True
+    force: bool = False
+
+
+def _time_span(ctx, param, value):
+    if value is None:
+        return None
+    from sedris_light.usd.animation import parse_time_span
+    try:
+        return parse_time_span(value)
+    except ValueError as exc:
+        raise click.BadParameter(str(exc)) from None
 
 
 def _samples_spec(ctx, param, value):
@@ -49,16 +62,28 @@ def _samples_spec(ctx, param, value):
               help="Also write one IES profile per distinct lobe, interpolating within E of the lobe.")
 @click.option("--scale-by-candela", is_flag=True,
               help="inputs:intensity = full intensity x candela_value (when candela_value > 0).")
+@click.option("--layout", type=click.Choice(("compact", "flat")), default="compact", show_default=True,
+              help="compact: lights of one kind inherit a shared class prim and author only their placement, id and "
+                   "lobe vectors; flat: every value on every light.")
+@click.option("--time-span", callback=_time_span, default=None, metavar="START:END",
+              help="Animate the time behaviours (flashing, strobing, rotating, moving) from START to END seconds "
+                   "(default: 0 to the largest delay + period of the lights, at most 600 s).")
+@click.option("--no-animation", is_flag=True, help="Write no time samples (the behaviours' attributes still).")
+@force_option
 @input_options
-def convert(inputs, output, samples, ies_tolerance, scale_by_candela, max_bytes, input_format, strict, quiet):
+def convert(inputs, output, samples, ies_tolerance, scale_by_candela, layout, time_span, no_animation, force,
+            max_bytes, input_format, strict, quiet):
     """Export the lights of one or many transmittals (or '-' for stdin) as one USD stage.
 
     Every warning of the inputs is printed to stderr first, worded as validate words it.
     """
     from sedris_light.grid import is_grid_spec, parse_grid
     grid = parse_grid(samples) if samples is not None and is_grid_spec(samples) else None
+    if no_animation and time_span is not None:
+        raise click.UsageError("--time-span and --no-animation contradict each other")
     options = ConvertOptions(tuple(inputs), output, samples, grid, ies_tolerance, scale_by_candela,
-                             common_options(max_bytes, input_format, strict, quiet))
+                             common_options(max_bytes, input_format, strict, quiet), layout, time_span,
+                             not no_animation, force)
     need_input_format(options.inputs, options.common)
     run_convert(options)
     return 0
@@ -69,7 +94,7 @@ def run_convert(options: ConvertOptions) -> None:
     from sedris_light.atomic import check_target
     from sedris_light.usd import LightGroup, write_stage
 
-    check_target(options.output)  # a bad target is found before the inputs are read
+    check_target(options.output, force=options.force)  # a bad target is found before the inputs are read
     sample_set = None
     if options.samples is not None and options.grid is None:
         from sedris_light.evaluate import read_samples
@@ -87,25 +112,14 @@ def run_convert(options: ConvertOptions) -> None:
         progress.enabled, progress.threshold = show, 1  # from here on, every phase of a large stage is shown
         arguments = dict(sources=[_source_name(p) for p in options.inputs], version=__version__,
                          samples=_sample_source(options, sample_set), ies_tolerance=options.ies_tolerance,
-                         scale_intensity_by_candela=options.scale_by_candela)
-        if accepts_progress(write_stage):
-            summary = write_stage(groups, options.output, progress=progress.update, **arguments)
-        else:
-            with phase_line(f"writing {count} {plural(count, 'light')}", show):
-                summary = write_stage(groups, options.output, **arguments)
+                         scale_intensity_by_candela=options.scale_by_candela, layout=options.layout,
+                         time_span=options.time_span, animation=options.animation, force=options.force)
+        summary = write_stage(groups, options.output, progress=progress.update, **arguments)
+    for text in summary.notes:
+        note(f"{options.output}: {text}", options.common)
     n = summary.light_count
     ies = f" and {len(summary.ies_files)} IES {plural(len(summary.ies_files), 'profile')}" if summary.ies_files else ""
     note(f"wrote {n} {plural(n, 'light')} to {summary.target}{ies}", options.common)
-
-
-def accepts_progress(function) -> bool:
-    """Whether the USD writer names a ``progress`` parameter (it is being given one; until then it is not passed,
-    and a ``**kwargs`` alone is no promise that it would be understood)."""
-    try:
-        parameter = inspect.signature(function).parameters.get("progress")
-    except (TypeError, ValueError):
-        return False
-    return parameter is not None and parameter.kind in (parameter.KEYWORD_ONLY, parameter.POSITIONAL_OR_KEYWORD)
 
 
 def _stem(path: str) -> str:
@@ -129,5 +143,6 @@ def _sample_source(options: ConvertOptions, sample_set):
             result = evaluate_light(light, angles=grid_angles(light, *options.grid))
         else:
             result = evaluate_set(light, sample_set)
-        return LightSamples(result.h, result.v, result.intensity, [result.colour(k) for k in range(len(result))])
+        return LightSamples(result.h, result.v, result.intensity, [result.colour(k) for k in range(len(result))],
+                            result.primary_weight)
     return samples_of

@@ -7,7 +7,7 @@ import click
 
 from . import firstrun
 from .common import read_transmittals, write_pieces
-from .options import InputOptions, common_options, input_options, need_input_format
+from .options import InputOptions, common_options, force_option, input_options, need_input_format
 
 #: The choices of --format: the keys of sedris_light.evaluate.SAMPLE_WRITERS (a test holds them equal; that module
 #: imports numpy, too heavy to load for --help).
@@ -25,6 +25,7 @@ class EvaluateOptions:
     output: str | None                 # None or "-": stdout
     common: InputOptions
     times: tuple[float, ...] = ()      # seconds; none: every light steady
+    force: bool = False
 
 
 def _checked(option: str):
@@ -84,9 +85,10 @@ Examples:
               help="Evaluate at time T seconds, with the lights' flashing, strobing, rotating and moving behaviours "
                    "applied (repeatable: each time in turn; records then carry t). Without it every light is "
                    "steady.")
+@force_option
 @input_options
-def evaluate(input, light_ids, at, observers, samples_file, output_format, output, times, max_bytes, input_format,
-             strict, quiet):
+def evaluate(input, light_ids, at, observers, samples_file, output_format, output, times, force, max_bytes,
+             input_format, strict, quiet):
     """The intensity and colour an observer sees, per light and sample.
 
     INPUT is a transmittal (.json or .xml), or '-' to read one from stdin (with --input-format). Give exactly one
@@ -95,7 +97,7 @@ def evaluate(input, light_ids, at, observers, samples_file, output_format, outpu
     if sum([bool(at), bool(observers), samples_file is not None]) != 1:
         raise click.UsageError("give exactly one of --at, --observer, --samples")
     options = EvaluateOptions(input, tuple(light_ids), at, observers, samples_file, output_format, output,
-                              common_options(max_bytes, input_format, strict, quiet), tuple(times))
+                              common_options(max_bytes, input_format, strict, quiet), tuple(times), force)
     need_input_format([options.input], options.common)
     run_evaluate(options)
     return 0
@@ -118,7 +120,7 @@ def run_evaluate(options: EvaluateOptions) -> None:
     results = ((light.source_id, evaluate_set(light, samples, t)) for light in lights for t in times)
     writer = SAMPLE_WRITERS[options.output_format]
     pieces = writer(results, timed=True) if options.output_format == "csv" and options.times else writer(results)
-    write_pieces(pieces, options.output)
+    write_pieces(pieces, options.output, options.force)
 
 
 def select_lights(lights, ids, path):

@@ -7,7 +7,7 @@ from pathlib import Path
 import click
 
 from .common import note, plural, show_warnings, to_stdout, write_data
-from .options import INPUT_FORMATS, InputOptions, quiet_option, strict_option
+from .options import INPUT_FORMATS, InputOptions, force_option, quiet_option, strict_option
 
 STDOUT_NAME = "<stdout>"
 
@@ -19,6 +19,7 @@ class ImportOptions:
     output_format: str                 # json or xml
     common: InputOptions
     limits: tuple[tuple[str, object], ...] = ()   # max_lights, memory_limit, cpu_limit as given (else defaults)
+    force: bool = False
 
 
 def _size(ctx, param, value):
@@ -45,9 +46,10 @@ def _size(ctx, param, value):
               help="Memory the stage reader (a child process) may use, e.g. 4G (default 4 GiB).")
 @click.option("--cpu-limit", type=click.FloatRange(min=1), metavar="SECONDS",
               help="CPU time the stage reader may use (default 120).")
+@force_option
 @strict_option
 @quiet_option
-def import_(stage, output, output_format, max_lights, memory_limit, cpu_limit, strict, quiet):
+def import_(stage, output, output_format, max_lights, memory_limit, cpu_limit, force, strict, quiet):
     """Read the lights of a stage (.usda or .usdc) that convert wrote back into a transmittal.
 
     The transmittal is checked as validate would check it; its warnings are printed to stderr, located in the
@@ -56,7 +58,7 @@ def import_(stage, output, output_format, max_lights, memory_limit, cpu_limit, s
     limits = tuple((k, v) for k, v in (("max_lights", max_lights), ("memory_limit", memory_limit),
                                          ("cpu_limit", cpu_limit)) if v is not None)
     options = ImportOptions(stage, output, _encoding(output, output_format),
-                            InputOptions(strict=strict, quiet=quiet), limits)
+                            InputOptions(strict=strict, quiet=quiet), limits, force)
     run_import(options)
     return 0
 
@@ -86,7 +88,7 @@ def run_import(options: ImportOptions) -> None:
             else ("file-not-found", f"no such file: {options.stage}")
         raise InvalidTransmittal(options.stage, [make_issue(code, what, "")])
     if not to_stdout(options.output):
-        check_target(options.output)
+        check_target(options.output, force=options.force)
     # The stage is read in a child process under memory and CPU limits: a damaged or hostile file is one clean
     # error, never a crash of this process.
     data = formats.by_name(options.output_format).write(import_stage(options.stage, **dict(options.limits)))
@@ -97,7 +99,7 @@ def run_import(options: ImportOptions) -> None:
         raise InvalidTransmittal(name, loaded.issues)
     from .common import check_strict
     check_strict([loaded], options.common)
-    write_data(data, options.output)
+    write_data(data, options.output, options.force)
     if not to_stdout(options.output):
         count = len(loaded.lights)
         note(f"wrote {count} {plural(count, 'light')} to {options.output}", options.common)

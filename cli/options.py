@@ -67,6 +67,10 @@ class InputOptions:
     quiet: bool = False                # no warnings and no "wrote …" line; errors are still shown
 
 
+#: Replace an existing output even when it is read-only (as ``cp -f`` would).
+force_option = click.option(
+    "--force", is_flag=True, help="Replace an existing output even when it is read-only (otherwise refused).")
+
 max_bytes_option = click.option(
     "--max-bytes", type=AsciiInt(min=1), default=DEFAULT_MAX_BYTES, show_default=True, metavar="N",
     help="Refuse inputs (and samples files) larger than N bytes, before reading them.")

@@ -7,7 +7,7 @@ import click
 
 from .common import note, read_transmittals
 from .evaluate import select_lights
-from .options import InputOptions, common_options, input_options, need_input_format
+from .options import InputOptions, common_options, force_option, input_options, need_input_format
 
 #: The picture formats, by the output's suffix (those of sedris_light.plot; a test holds them equal).
 PLOT_SUFFIXES = (".png", ".svg", ".pdf")
@@ -19,6 +19,7 @@ class PlotOptions:
     light_id: str
     output: str
     common: InputOptions
+    force: bool = False
 
 
 @click.command()
@@ -26,11 +27,12 @@ class PlotOptions:
 @click.option("--light", "light_id", required=True, metavar="ID", help="The light to draw.")
 @click.option("-o", "--output", required=True, metavar="OUT.png|OUT.svg|OUT.pdf",
               help="The picture to write (atomically): PNG, SVG or PDF by its suffix.")
+@force_option
 @input_options
-def plot(input, light_id, output, max_bytes, input_format, strict, quiet):
+def plot(input, light_id, output, force, max_bytes, input_format, strict, quiet):
     """A picture of a light's intensity over (h, v), with the lobe's edge and its colours (needs the [plot]
     extra, matplotlib)."""
-    options = PlotOptions(input, light_id, output, common_options(max_bytes, input_format, strict, quiet))
+    options = PlotOptions(input, light_id, output, common_options(max_bytes, input_format, strict, quiet), force)
     need_input_format([options.input], options.common)
     run_plot(options)
     return 0
@@ -40,5 +42,5 @@ def run_plot(options: PlotOptions) -> None:
     from sedris_light.plot import plot_lobe
     (loaded,) = read_transmittals([options.input], options.common)
     (light,) = select_lights(loaded.lights, (options.light_id,), loaded.path)
-    plot_lobe(light, options.output)
+    plot_lobe(light, options.output, force=options.force)
     note(f"wrote {options.output}", options.common)

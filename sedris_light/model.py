@@ -234,6 +234,9 @@ class DRMObject(BaseModel):
     TOP_LEVEL: ClassVar[bool] = False
     #: The class this one is associated to (exactly one association), or None for none.
     ASSOCIATED_TO: ClassVar[str | None] = None
+    #: The namespace of its fields among a USD light's attributes (``sedris:<prefix>:<fieldInCamelCase>``), for the
+    #: classes whose fields a light prim carries one for one; None for the others.
+    USD_PREFIX: ClassVar[str | None] = None
     id: Id | None = None
     associations: list[Id] = []
 
@@ -486,6 +489,7 @@ class _DirectionalLight(DRMObject):
 @modelled
 class PyramidDirectionalLight(_DirectionalLight):
     drm_class: ClassVar[str] = "Pyramid_Directional_Light"
+    USD_PREFIX: ClassVar[str | None] = "pyramid"
     class_: Literal["Pyramid_Directional_Light"] = _class_literal("Pyramid_Directional_Light")
     fields: PyramidDirectionalLightFields = PyramidDirectionalLightFields()
 
@@ -493,6 +497,7 @@ class PyramidDirectionalLight(_DirectionalLight):
 @modelled
 class ConeDirectionalLight(_DirectionalLight):
     drm_class: ClassVar[str] = "Cone_Directional_Light"
+    USD_PREFIX: ClassVar[str | None] = "cone"
     class_: Literal["Cone_Directional_Light"] = _class_literal("Cone_Directional_Light")
     fields: ConeDirectionalLightFields = ConeDirectionalLightFields()
 
@@ -507,6 +512,7 @@ class ConeDirectionalLight(_DirectionalLight):
 @modelled
 class BlendDirectionalLight(_DirectionalLight):
     drm_class: ClassVar[str] = "Blend_Directional_Light"
+    USD_PREFIX: ClassVar[str | None] = "blend"
     class_: Literal["Blend_Directional_Light"] = _class_literal("Blend_Directional_Light")
     fields: BlendDirectionalLightFields = BlendDirectionalLightFields()
 
@@ -538,6 +544,7 @@ DIRECTIONAL = ("Pyramid_Directional_Light", "Cone_Directional_Light", "Blend_Dir
 @modelled
 class FlashingLightBehaviour(DRMObject):
     drm_class: ClassVar[str] = "Flashing_Light_Behaviour"
+    USD_PREFIX: ClassVar[str | None] = "flashing"
     class_: Literal["Flashing_Light_Behaviour"] = _class_literal("Flashing_Light_Behaviour")
     fields: FlashingLightBehaviourFields
 
@@ -553,6 +560,7 @@ class FlashingLightBehaviour(DRMObject):
 @modelled
 class StrobingLightBehaviour(DRMObject):
     drm_class: ClassVar[str] = "Strobing_Light_Behaviour"
+    USD_PREFIX: ClassVar[str | None] = "strobing"
     class_: Literal["Strobing_Light_Behaviour"] = _class_literal("Strobing_Light_Behaviour")
     fields: StrobingLightBehaviourFields
 
@@ -566,6 +574,7 @@ class StrobingLightBehaviour(DRMObject):
 @modelled
 class RotatingLightBehaviour(DRMObject):
     drm_class: ClassVar[str] = "Rotating_Light_Behaviour"
+    USD_PREFIX: ClassVar[str | None] = "rotating"
     class_: Literal["Rotating_Light_Behaviour"] = _class_literal("Rotating_Light_Behaviour")
     fields: RotatingLightBehaviourFields
 
@@ -589,6 +598,7 @@ def _vector_of_type(report, pointer, children, vector_type: str, owner: str, nee
 @modelled
 class MovingLightBehaviour(DRMObject):
     drm_class: ClassVar[str] = "Moving_Light_Behaviour"
+    USD_PREFIX: ClassVar[str | None] = "moving"
     COMPONENTS: ClassVar[dict] = {"Reference_Vector": ONE}
     class_: Literal["Moving_Light_Behaviour"] = _class_literal("Moving_Light_Behaviour")
     fields: MovingLightBehaviourFields
@@ -622,6 +632,7 @@ NOT_SUPPORTED = ("Volume_Light_Behaviour",)
 @modelled
 class LightRenderingProperties(DRMObject):
     drm_class: ClassVar[str] = "Light_Rendering_Properties"
+    USD_PREFIX: ClassVar[str | None] = "lrp"
     # Any number of directional behaviours here: more than one is the Homogeneous-LRP rule, with its own code.
     COMPONENTS: ClassVar[dict] = {**{name: ANY for name in DIRECTIONAL},
                                   **{name: OPTIONAL for name in TIME_BEHAVIOURS}}
@@ -1070,6 +1081,26 @@ def unit_text(info) -> str:
         if isinstance(item, Unit):
             return item.symbol
     return ""
+
+
+def usd_attribute_name(prefix: str, field_name: str) -> str:
+    """``sedris:<prefix>:<field in camelCase>``: a class field's name among a USD light's attributes."""
+    head, *rest = field_name.split("_")
+    return f"sedris:{prefix}:{head}{''.join(word.capitalize() for word in rest)}"
+
+
+def usd_field_attributes() -> list[tuple[str, str, Any, Any]]:
+    """(attribute name, class name, field name, field info) of every class field a USD light carries one for one,
+    in the class description's order."""
+    out = []
+    for name in MODELLED:
+        model = NODE_BY_CLASS[name]
+        if model.drm_class != name or model.USD_PREFIX is None:
+            continue
+        for fields_model in _field_models(name):
+            for field_name, info in fields_model.model_fields.items():
+                out.append((usd_attribute_name(model.USD_PREFIX, field_name), name, field_name, info))
+    return out
 
 
 _MODELLED_SET = frozenset(MODELLED)

@@ -565,26 +565,15 @@ def test_convert_shows_progress_on_a_terminal_only(tmp_path):
     assert piped.returncode == 0 and "writing" not in piped.stderr
 
 
-def test_convert_passes_progress_only_to_a_writer_that_takes_it(monkeypatch, cli, tmp_path):
+def test_convert_passes_progress_to_the_writer(monkeypatch, cli, tmp_path):
     import sedris_light.usd as usd
-    from sedris_light_cli.convert import accepts_progress
     real = usd.write_stage
     calls = []
 
-    def with_progress(groups, target, *, progress=None, **kwargs):
+    def recording(groups, target, *, progress=None, **kwargs):
         calls.append(progress)
-        progress("writing", 1, 1)
-        return real(groups, target, **kwargs)
-
-    def without_progress(groups, target, *, sources, version, samples=None, ies_tolerance=None,
-                         scale_intensity_by_candela=False):
-        calls.append("old")
-        return real(groups, target, sources=sources, version=version, samples=samples,
-                    ies_tolerance=ies_tolerance, scale_intensity_by_candela=scale_intensity_by_candela)
-    assert accepts_progress(with_progress) and not accepts_progress(without_progress)
-    assert not accepts_progress(lambda groups, target, **kwargs: None)   # no promise it would understand one
-    for writer in (with_progress, without_progress):
-        monkeypatch.setattr(usd, "write_stage", writer)
-        code, _, err = cli("convert", EX1, "-o", tmp_path / "p.usda")
-        assert code == 0, err
-    assert callable(calls[0]) and calls[1] == "old"
+        return real(groups, target, progress=progress, **kwargs)
+    monkeypatch.setattr(usd, "write_stage", recording)
+    code, _, err = cli("convert", EX1, "-o", tmp_path / "p.usda")
+    assert code == 0, err
+    assert callable(calls[0])

@@ -34,7 +34,7 @@ from pxr import Gf, Sdf
 from ..behaviours import timing
 from ..lights import Flashing, Light, Moving, Strobing
 from .errors import UsdExportError, UsdImportError
-from .schema import AttributeDef
+from .schema import LIGHT_ATTRIBUTES
 
 TIME_CODES_PER_SECOND = 24.0
 #: The default span ends at the largest delay + period of the stage's lights, but no later than this (seconds).
@@ -56,24 +56,10 @@ TRANSLATE = "xformOp:translate"
 ORIENT = "xformOp:orient"
 
 #: The behaviours' attributes, for the schema plugin's table (:mod:`sedris_light.usd.schema`).
-TIME_ATTRIBUTES: tuple[AttributeDef, ...] = (
-    AttributeDef("sedris:flashing:period", "double", "Flashing_Light_Behaviour period, seconds (on and off)."),
-    AttributeDef("sedris:flashing:delay", "double", "Flashing_Light_Behaviour delay, seconds before the first flash; "
-                 "off until then."),
-    AttributeDef("sedris:flashing:duration", "double", "Flashing_Light_Behaviour duration, seconds on in each "
-                 "period, from its start."),
-    AttributeDef("sedris:strobing:period", "double", "Strobing_Light_Behaviour period, seconds (on for its first "
-                 "half); 0 is steady."),
-    AttributeDef("sedris:strobing:delay", "double", "Strobing_Light_Behaviour delay, seconds; off until then."),
-    AttributeDef("sedris:rotating:period", "double", "Rotating_Light_Behaviour period, seconds a turn about the "
-                 "vertical axis, counter-clockwise seen from its tip."),
-    AttributeDef("sedris:moving:speed", "double", "Moving_Light_Behaviour speed, metres a second."),
-    AttributeDef("sedris:moving:delay", "double", "Moving_Light_Behaviour delay, seconds before it starts moving."),
-    AttributeDef("sedris:moving:direction", "vector3d", "Moving_Light_Behaviour SE_REFVEC_MOVEMENT_DIRECTION "
-                 "unit_vector, normalised as read."),
-    AttributeDef("sedris:twinkling", "bool", "Twinkling_Light_Behaviour: present (random in the DRM; evaluated and "
-                 "animated as steady)."),
-)
+#: The time behaviours' ``sedris:`` attributes, in the order :func:`attributes` authors them (the table is the
+#: schema's, derived from the class description).
+TIME_ATTRIBUTES = tuple(a for a in LIGHT_ATTRIBUTES if a.name.split(":")[1] in
+                        ("flashing", "strobing", "rotating", "moving", "twinkling"))
 
 
 # ------------------------------------------------------------------------------------------------ attributes

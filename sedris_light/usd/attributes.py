@@ -35,6 +35,7 @@ from pxr import Gf, Sdf, Vt
 
 from ..lights import Light
 from . import placement
+from . import sources as source_prims
 from .errors import UsdExportError
 from .schema import ATTRIBUTE_TYPES, COLOUR_SOURCES, LIGHT_API
 
@@ -111,16 +112,41 @@ def _intensity(light: Light, where: Where) -> float:
     return intensity
 
 
+def intensity_of(light: Light, where: Where) -> float:
+    """``inputs:intensity`` as authored (the steady value an animation switches on and off)."""
+    return _intensity(light, where)
+
+
 def _translation(light: Light, where: Where) -> tuple[float, float, float]:
     (x, y, z), (ox, oy, oz) = light.position, where.origin
     return (x - ox, y - oy, z - oz)
 
 
 def _orientation(light: Light, where: Where) -> tuple[float, float, float, float]:
+    if light.source is not None:
+        return source_prims.orientation(light)
     lobe = light.lobe
     if lobe is None:
         return placement.IDENTITY_QUATERNION
     return placement.orientation_quaternion(lobe.light_direction, lobe.vertical_axis)
+
+
+def _cone_angle(light: Light, where: Where) -> float:
+    """ShapingAPI's cone: the smallest about the axis that holds a pyramid's lobe; a cone's own (elliptical) half
+    angle max(a, b), exact for a circular cone."""
+    lobe = light.lobe
+    if light.directional_class in ("Cone_Directional_Light", "Spot_Light"):
+        return source_prims.spot_cone_angle_degrees(lobe.horizontal_width, lobe.vertical_width)
+    return placement.cone_angle_degrees(lobe.horizontal_width, lobe.vertical_width)
+
+
+def _cone_softness(light: Light, where: Where) -> float:
+    """The falloff's picture in ShapingAPI, as the pyramid's and the cone's; none for a blend or a spot (their
+    drop-off is not a falloff towards the edge)."""
+    if light.directional_class in ("Blend_Directional_Light", "Spot_Light"):
+        return 0.0
+    return placement.cone_softness(light.use_full_intensity, light.minimum_colour_intensity,
+                                   light.primary.full_intensity)
 
 
 _PLACEMENT_ORDER = ("xformOp:translate", "xformOp:orient")
@@ -131,8 +157,70 @@ def _always(light: Light, where: Where) -> bool:
     return True
 
 
+def _not_infinite(light: Light, where: Where) -> bool:
+    return light.directional_class != "Infinite_Light"
+
+
+def _point(light: Light, where: Where) -> bool:
+    """A light point (not a light source)."""
+    return light.source is None
+
+
+def _source(light: Light, where: Where) -> bool:
+    return light.source is not None
+
+
+def _infinite(light: Light, where: Where) -> bool:
+    return light.directional_class == "Infinite_Light"
+
+
+def _bounded_source(light: Light, where: Where) -> bool:
+    return light.directional_class in ("Positional_Light", "Spot_Light")
+
+
+def _spot(light: Light, where: Where) -> bool:
+    return light.directional_class == "Spot_Light"
+
+
+def _cone(light: Light, where: Where) -> bool:
+    return light.directional_class == "Cone_Directional_Light"
+
+
+def _blend(light: Light, where: Where) -> bool:
+    return light.directional_class == "Blend_Directional_Light"
+
+
+def _blend_samples(light: Light, where: Where) -> bool:
+    return where.samples is not None and light.directional_class == "Blend_Directional_Light"
+
+
+def _flashing(light: Light, where: Where) -> bool:
+    return light.flashing is not None
+
+
+def _strobing(light: Light, where: Where) -> bool:
+    return light.strobing is not None
+
+
+def _rotating(light: Light, where: Where) -> bool:
+    return light.rotating_period is not None
+
+
+def _moving(light: Light, where: Where) -> bool:
+    return light.moving is not None
+
+
+def _twinkling(light: Light, where: Where) -> bool:
+    return light.twinkling
+
+
 def _directional(light: Light, where: Where) -> bool:
     return light.lobe is not None
+
+
+def _field(name: str):
+    """The value of a Light record's field."""
+    return lambda light, where: getattr(light, name)
 
 
 def _with_ies(light: Light, where: Where) -> bool:
@@ -168,11 +256,19 @@ def _numbered(sections: tuple[Section, ...]) -> tuple[Section, ...]:
 
 #: (when it applies, rows). The order of the rows is the order in which the flat layout authors them.
 SECTIONS: tuple[Section, ...] = _numbered((
+    # Every light, points and sources alike (a source's primary colour is its diffuse colour at 1.0).
     (_always, (
         (_usd("inputs:color", "color3f"), lambda light, where: light.primary.rgb),
         (_usd("inputs:intensity", "float"), _intensity),
+    )),
+    (_not_infinite, (
         (_usd("inputs:radius", "float"), lambda light, where: 0.0),
         (_usd("treatAsPoint", "bool"), lambda light, where: True),
+    )),
+    (_infinite, (
+        (_usd("inputs:angle", "float"), lambda light, where: 0.0),
+    )),
+    (_always, (
         (_usd("xformOp:translate", "double3", OWN), _translation),
         (_usd("xformOp:orient", "quatd", OWN), _orientation),
         (_usd("xformOpOrder", "token[]", uniform=True), lambda light, where: _PLACEMENT_ORDER),
@@ -181,11 +277,8 @@ SECTIONS: tuple[Section, ...] = _numbered((
     )),
     # A directional behaviour: its lobe, and ShapingAPI's cone as the nearest UsdLux picture of it.
     (_directional, (
-        (_usd("inputs:shaping:cone:angle", "float"),
-         lambda light, where: placement.cone_angle_degrees(light.lobe.horizontal_width, light.lobe.vertical_width)),
-        (_usd("inputs:shaping:cone:softness", "float"),
-         lambda light, where: placement.cone_softness(light.use_full_intensity, light.minimum_colour_intensity,
-                                                      light.primary.full_intensity)),
+        (_usd("inputs:shaping:cone:angle", "float"), _cone_angle),
+        (_usd("inputs:shaping:cone:softness", "float"), _cone_softness),
     )),
     (_with_ies, (
         (_usd("inputs:shaping:ies:file", "asset"), lambda light, where: where.ies_asset),
@@ -193,15 +286,26 @@ SECTIONS: tuple[Section, ...] = _numbered((
     (_directional, (
         (_sedris("sedris:lobe:horizontalWidth"), lambda light, where: light.lobe.horizontal_width),
         (_sedris("sedris:lobe:verticalWidth"), lambda light, where: light.lobe.vertical_width),
-        (_sedris("sedris:lobe:lightDirection", OWN), lambda light, where: light.lobe.light_direction),
-        (_sedris("sedris:lobe:verticalAxis", OWN), lambda light, where: light.lobe.vertical_axis),
+        (_sedris("sedris:lobe:lightDirection", OWN), lambda light, where: light.lobe.read_light_direction),
+        (_sedris("sedris:lobe:verticalAxis", OWN), lambda light, where: light.lobe.read_vertical_axis),
     )),
     (_pyramid, (
         (_sedris("sedris:pyramid:useFullIntensity"), lambda light, where: light.use_full_intensity),
         (_sedris("sedris:pyramid:minimumColourIntensity"), lambda light, where: light.minimum_colour_intensity),
         (_sedris("sedris:pyramid:invisibleBehind"), lambda light, where: light.invisible_behind),
     )),
-    (_always, (
+    (_cone, (
+        (_sedris("sedris:cone:hasPlane"), _field("has_plane")),
+        (_sedris("sedris:cone:planeAngularOffset"), _field("plane_angular_offset")),
+        (_sedris("sedris:cone:useFullIntensity"), _field("use_full_intensity")),
+        (_sedris("sedris:cone:minimumColourIntensity"), _field("minimum_colour_intensity")),
+        (_sedris("sedris:cone:invisibleBehind"), _field("invisible_behind")),
+    )),
+    (_blend, (
+        (_sedris("sedris:blend:upperPlaneAngularOffset"), _field("upper_plane_angular_offset")),
+        (_sedris("sedris:blend:lowerPlaneAngularOffset"), _field("lower_plane_angular_offset")),
+    )),
+    (_point, (
         (_sedris("sedris:primary:colour"), lambda light, where: light.primary.rgb),
         (_sedris("sedris:primary:fullIntensity"), lambda light, where: light.primary.full_intensity),
     )),
@@ -209,7 +313,7 @@ SECTIONS: tuple[Section, ...] = _numbered((
         (_sedris("sedris:secondary:colour"), lambda light, where: light.secondary.rgb),
         (_sedris("sedris:secondary:fullIntensity"), lambda light, where: light.secondary.full_intensity),
     )),
-    (_always, (
+    (_point, (
         (_sedris("sedris:lrp:displayType"), lambda light, where: light.display_type),
         (_sedris("sedris:lrp:candelaValue"), lambda light, where: light.candela_value),
         (_sedris("sedris:lrp:lightDiameter"), lambda light, where: light.light_diameter),
@@ -222,6 +326,53 @@ SECTIONS: tuple[Section, ...] = _numbered((
         (_sedris("sedris:samples:verticalAngle", TYPICAL), lambda light, where: where.samples[1]),
         (_sedris("sedris:samples:intensity", TYPICAL), lambda light, where: where.samples[2]),
         (_sedris("sedris:samples:colourSource", TYPICAL), lambda light, where: where.samples[3]),
+    )),
+    (_blend_samples, (
+        (_sedris("sedris:samples:primaryWeight", TYPICAL), lambda light, where: where.samples[4]),
+    )),
+    # Time behaviours: their fields (shared: they make a light's kind); the animation itself is the writer's.
+    (_flashing, (
+        (_sedris("sedris:flashing:period"), lambda light, where: light.flashing.period),
+        (_sedris("sedris:flashing:delay"), lambda light, where: light.flashing.delay),
+        (_sedris("sedris:flashing:duration"), lambda light, where: light.flashing.duration),
+    )),
+    (_strobing, (
+        (_sedris("sedris:strobing:period"), lambda light, where: light.strobing.period),
+        (_sedris("sedris:strobing:delay"), lambda light, where: light.strobing.delay),
+    )),
+    (_rotating, (
+        (_sedris("sedris:rotating:period"), _field("rotating_period")),
+    )),
+    (_moving, (
+        (_sedris("sedris:moving:speed"), lambda light, where: light.moving.speed),
+        (_sedris("sedris:moving:delay"), lambda light, where: light.moving.delay),
+        (_sedris("sedris:moving:direction"), lambda light, where: light.moving.direction),
+    )),
+    (_twinkling, (
+        (_sedris("sedris:twinkling"), lambda light, where: True),
+    )),
+    # Light sources: their DRM values in sedris:source:* and sedris:spot:* (their UsdLux inputs and placement are
+    # the sections above, and a Spot_Light's lobe).
+    (_source, (
+        (_sedris("sedris:source:ambient"), lambda light, where: tuple(light.source.ambient)),
+        (_sedris("sedris:source:diffuse"), lambda light, where: tuple(light.source.diffuse)),
+        (_sedris("sedris:source:specular"), lambda light, where: tuple(light.source.specular)),
+        (_sedris("sedris:source:applyToChildren"), lambda light, where: light.source.apply_to_children),
+        (_sedris("sedris:source:overridePositionalLights"),
+         lambda light, where: light.source.override_positional_lights),
+        (_sedris("sedris:source:overrideInfiniteLights"), lambda light, where: light.source.override_infinite_lights),
+        (_sedris("sedris:source:activeLightValue"), _field("active_light_value")),
+    )),
+    (_infinite, (
+        (_sedris("sedris:source:lightDirection", OWN), lambda light, where: tuple(light.source.direction)),
+    )),
+    (_bounded_source, (
+        (_sedris("sedris:source:radius"), lambda light, where: float(light.source.radius)),
+        (_sedris("sedris:source:attenuation"), lambda light, where: tuple(light.source.attenuation)),
+    )),
+    (_spot, (
+        (_sedris("sedris:spot:horizontalDropOffRate"), lambda light, where: light.source.horizontal_drop_off_rate),
+        (_sedris("sedris:spot:verticalDropOffRate"), lambda light, where: light.source.vertical_drop_off_rate),
     )),
 ))
 
@@ -275,7 +426,8 @@ def light_attributes(light: Light, where: Where) -> LightAttributes:
             for attribute, value_of in rows:
                 parts[attribute.part].append((attribute, value_of(light, where)))
     schemas = _DIRECTIONAL_SCHEMAS if light.lobe is not None else _OMNI_SCHEMAS
-    return LightAttributes("SphereLight", schemas, sections, tuple(parts[SHARED]), tuple(parts[OWN]),
+    prim_type = "DistantLight" if light.directional_class == "Infinite_Light" else "SphereLight"
+    return LightAttributes(prim_type, schemas, sections, tuple(parts[SHARED]), tuple(parts[OWN]),
                            tuple(parts[TYPICAL]))
 
 
@@ -307,8 +459,9 @@ def identical(a: Any, b: Any) -> bool:
 
 
 def sample_arrays(samples, light: Light) -> tuple:
-    """The four sample arrays of ``samples`` (a :class:`~sedris_light.usd.writer.LightSamples`), checked:
-    (h, v, intensity) as float64 numpy arrays and the colour sources as a tuple of str."""
+    """The sample arrays of ``samples`` (a :class:`~sedris_light.usd.writer.LightSamples`), checked: (h, v,
+    intensity) as float64 numpy arrays, the colour sources as a tuple of str, and the primary weights (float64,
+    or None when not given)."""
     import numpy as np
 
     arrays = []
@@ -329,7 +482,15 @@ def sample_arrays(samples, light: Light) -> tuple:
     if unknown:
         raise UsdExportError(f"light {light.source_id!r}: unknown colour source(s) {unknown}; "
                              f"expected one of {', '.join(COLOUR_SOURCES)}", pointer=light.pointer)
-    return (arrays[0], arrays[1], arrays[2], sources)
+    weights = getattr(samples, "primary_weight", None)
+    if weights is not None:
+        weights = np.ascontiguousarray(np.asarray(weights, dtype=np.float64).reshape(-1))
+        if len(weights) != len(sources):
+            raise UsdExportError(f"light {light.source_id!r}: sample arrays differ in length", pointer=light.pointer)
+    elif light.directional_class == "Blend_Directional_Light":
+        raise UsdExportError(f"light {light.source_id!r}: a Blend light's samples need their primary weights",
+                             pointer=light.pointer)
+    return (arrays[0], arrays[1], arrays[2], sources, weights)
 
 
 def attribute_names(sections: Sequence = SECTIONS) -> tuple[str, ...]:

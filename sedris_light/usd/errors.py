@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import re
 
-from ..errors import UsdExportError, UsdImportError  # noqa: F401  (raised by the writer and the reader)
+from ..errors import LISTED_ISSUES, UsdExportError, UsdImportError  # noqa: F401  (used by the writer and the reader)
 
 #: Longest piece of USD's text (which may quote the input) kept in a message.
 MESSAGE_LIMIT = 200

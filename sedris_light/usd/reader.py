@@ -48,9 +48,11 @@ from typing import Any, Callable, Iterator
 from pxr import Gf, Pcp, Sdf, Tf, Usd
 
 from ..issues import Issue, make_issue
-from ..model import MAX_NAME_LENGTH
+from ..model import DIRECTIONAL, MAX_NAME_LENGTH, usd_field_attributes
+from .animation import behaviour_components
 from .errors import UsdImportError, shorten, usd_reason
-from .schema import SRFS
+from .schema import ATTRIBUTE_TYPES, SRFS
+from .sources import SOURCE_CLASSES, source_from_attributes
 from .writer import FORMAT, WORLD
 
 PALETTE_ID = "sedris_light_palette"
@@ -226,16 +228,29 @@ def _describe_numbers(value) -> str:
 
 # -- the stage -----------------------------------------------------------------------------------------------------
 
-#: The directional classes import can build back, with the attributes each one requires beyond a light's own.
+#: The directional classes import can build back, with the attributes each one requires beyond a light's own: its
+#: fields (from the class description) and its lobe.
 _LRP = "Light_Rendering_Properties"
-_PYRAMID = "Pyramid_Directional_Light"
-_PYRAMID_FIELDS = (("sedris:pyramid:useFullIntensity", "bool"), ("sedris:pyramid:minimumColourIntensity", "double"),
-                   ("sedris:pyramid:invisibleBehind", "bool"), ("sedris:lobe:horizontalWidth", "double"),
-                   ("sedris:lobe:verticalWidth", "double"), ("sedris:lobe:lightDirection", "vec3"),
-                   ("sedris:lobe:verticalAxis", "vec3"))
-_CLASSES = {_LRP: (), _PYRAMID: _PYRAMID_FIELDS}
+_LOBE_ATTRIBUTES = (("sedris:lobe:horizontalWidth", "double"), ("sedris:lobe:verticalWidth", "double"),
+                    ("sedris:lobe:lightDirection", "vec3"), ("sedris:lobe:verticalAxis", "vec3"))
+_KIND_OF_USD_TYPE = {"double": "double", "bool": "bool", "token": "token", "string": "string", "vector3d": "vec3",
+                     "color3d": "vec3", "double3": "vec3"}
+
+
+def _directional_classes() -> dict[str, tuple[tuple[str, str], ...]]:
+    classes: dict[str, tuple[tuple[str, str], ...]] = {_LRP: ()}
+    for cls in DIRECTIONAL:
+        fields = tuple((name, _KIND_OF_USD_TYPE[ATTRIBUTE_TYPES[name]])
+                       for name, owner, _, _ in usd_field_attributes() if owner == cls)
+        classes[cls] = fields + _LOBE_ATTRIBUTES
+    return classes
+
+
+_CLASSES = _directional_classes()
+#: sedris:<prefix>:<field> -> (class, field), for building a behaviour back from its attributes.
+_FIELD_OF_ATTRIBUTE = {name: (owner, field_name) for name, owner, field_name, _ in usd_field_attributes()}
 #: DRM light classes the writer may come to export but this reader cannot build back yet.
-_NOT_SUPPORTED = ("Cone_Directional_Light", "Blend_Directional_Light")
+_NOT_SUPPORTED: tuple[str, ...] = ()
 _LRP_FIELDS = (("sedris:lrp:displayType", "token", "SE_PTLTDISPTYP_RASTER"),
                ("sedris:lrp:lightDiameter", "double", 0.0),
                ("sedris:lrp:lightExtinguishingRange", "double", 0.0),
@@ -494,6 +509,8 @@ class Plan:
         reader._refuse_clips(prim)
         r = _Reading(prim, reader.issues, reader.path)
         directional_class = r.get("sedris:class", "token", required=True)
+        if directional_class in SOURCE_CLASSES:
+            return self._source(prim, group, point_id, r)
         if directional_class is not None and directional_class not in _CLASSES:
             shown = shorten(json.dumps(directional_class), 60)
             if directional_class in _NOT_SUPPORTED:
@@ -501,7 +518,7 @@ class Plan:
                           "read back yet")
             else:
                 r.problem("class-unknown", "sedris:class", f"sedris:class is {shown}; it must be one of "
-                          f"{', '.join(sorted(_CLASSES))}")
+                          f"{', '.join(sorted(_CLASSES) + list(SOURCE_CLASSES))}")
         ox, oy, oz = group.origin
         x, y, z = r.get("xformOp:translate", "vec3", _ORIGIN)
         position = (ox + x, oy + y, oz + z)
@@ -518,14 +535,54 @@ class Plan:
                                     r.get("sedris:secondary:fullIntensity", "double", required=True))
         lrp = {name: r.get(name, kind, fallback) for name, kind, fallback in _LRP_FIELDS}
         directional = {name: r.get(name, kind, required=True) for name, kind in _CLASSES.get(directional_class, ())}
+        behaviours = self._guarded(r, lambda: behaviour_components(_typed(r), position))
         if not r.ok:
             return None
+        lrp_object = _lrp(lrp, directional_class, directional)
+        if behaviours:
+            lrp_object.setdefault("components", []).extend(behaviours)
         components = [{"class": "Location_3D", "fields": {"coordinates": list(position)}},
-                      _lrp(lrp, directional_class, directional),
+                      lrp_object,
                       palette.colour(primary, PRIMARY, f"{r.prim_path}.sedris:primary:colour")]
         if secondary is not None:
             components.append(palette.colour(secondary, SECONDARY, f"{r.prim_path}.sedris:secondary:colour"))
         return {"class": "Point", "id": point_id, "components": components}
+
+
+    def _source(self, prim: Usd.Prim, group: _Group, source_id: str, r: "_Reading") -> dict[str, Any] | None:
+        """A light source, back as its DRM object (its id made unique like a Point's)."""
+        ox, oy, oz = group.origin
+        x, y, z = r.get("xformOp:translate", "vec3", _ORIGIN)
+        position = (ox + x, oy + y, oz + z)
+        if not all(map(math.isfinite, position)):
+            r.problem("field-range", "xformOp:translate", "xformOp:translate plus the group's origin is not finite")
+        obj = self._guarded(r, lambda: source_from_attributes(_typed(r), position))
+        if not r.ok or obj is None:
+            return None
+        obj["id"] = source_id
+        return obj
+
+    @staticmethod
+    def _guarded(r: "_Reading", build: Callable[[], Any]) -> Any:
+        """``build()``, with what it finds missing or malformed reported as the prim's issue (never raised)."""
+        try:
+            return build()
+        except UsdImportError as exc:
+            r.problem("field-missing", "", str(exc.message))
+        except (TypeError, ValueError) as exc:
+            r.problem("field-type", "", f"a value of this prim is malformed ({shorten(str(exc), 120)})")
+        return None
+
+
+def _typed(r: "_Reading") -> Callable[[str], Any]:
+    """A getter of type-checked values for the builders of sources and behaviours (None where a value is missing
+    or of the wrong type, which is then the prim's issue)."""
+    def get(name: str) -> Any:
+        kind = _KIND_OF_USD_TYPE.get(ATTRIBUTE_TYPES.get(name, ""), None)
+        if name == "xformOp:translate":
+            kind = "vec3"
+        return r.get(name, kind) if kind is not None else r.raw(name)
+    return get
 
 
 # -- building the transmittal --------------------------------------------------------------------------------------
@@ -572,12 +629,12 @@ def _lrp(v: dict[str, Any], directional_class: str, d: dict[str, Any]) -> dict[s
         "active_light_value": v["sedris:lrp:activeLightValue"],
         "candela_value": v["sedris:lrp:candelaValue"],
     }}
-    if directional_class == _PYRAMID:
+    if directional_class != _LRP and directional_class in _CLASSES:
+        fields = {_FIELD_OF_ATTRIBUTE[name][1]: d[name] for name, _ in _CLASSES[directional_class]
+                  if name in _FIELD_OF_ATTRIBUTE}
         lrp["components"] = [{
-            "class": "Pyramid_Directional_Light",
-            "fields": {"use_full_intensity": d["sedris:pyramid:useFullIntensity"],
-                       "minimum_colour_intensity": d["sedris:pyramid:minimumColourIntensity"],
-                       "invisible_behind": d["sedris:pyramid:invisibleBehind"]},
+            "class": directional_class,
+            "fields": fields,
             "components": [{
                 "class": "Lobe_Data",
                 "fields": {"horizontal_width": d["sedris:lobe:horizontalWidth"],
@@ -604,9 +661,7 @@ _ATTRIBUTE_OF_FIELD = {
     ("Light_Rendering_Properties", "random_area_light"): "sedris:lrp:randomAreaLight",
     ("Light_Rendering_Properties", "active_light_value"): "sedris:lrp:activeLightValue",
     ("Light_Rendering_Properties", "candela_value"): "sedris:lrp:candelaValue",
-    ("Pyramid_Directional_Light", "use_full_intensity"): "sedris:pyramid:useFullIntensity",
-    ("Pyramid_Directional_Light", "minimum_colour_intensity"): "sedris:pyramid:minimumColourIntensity",
-    ("Pyramid_Directional_Light", "invisible_behind"): "sedris:pyramid:invisibleBehind",
+    **{owner_and_field: name for name, owner_and_field in _FIELD_OF_ATTRIBUTE.items()},
     ("Lobe_Data", "horizontal_width"): "sedris:lobe:horizontalWidth",
     ("Lobe_Data", "vertical_width"): "sedris:lobe:verticalWidth",
 }

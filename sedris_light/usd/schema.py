@@ -4,7 +4,8 @@ schema plugin in ``schemas/usd/`` all follow.
 Two single-apply API schemas, both codeless (no compiled library; the plugin is ``plugInfo.json`` plus
 ``generatedSchema.usda``):
 
-- ``SedrisLightAPI`` on every light prim: the exact DRM light (SPEC 5's attributes) and evaluated samples;
+- ``SedrisLightAPI`` on every light prim: the exact DRM light (docs/USD.md lists the attributes) and evaluated
+  samples; the rows for class fields are derived from the class description (:mod:`sedris_light.model`);
 - ``SedrisTransmittalAPI`` on every group prim: the transmittal's name and SRF.
 
 The schema declares no fallback values: every value is authored explicitly on every prim, so a stage reads the same
@@ -17,6 +18,7 @@ The plugin files are generated from this table; after changing it run ``python -
 from __future__ import annotations
 
 import json
+import typing
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -26,9 +28,10 @@ PLUGIN_NAME = "sedrisLight"
 LIBRARY_PREFIX = "SedrisLight"
 
 #: Values of ``sedris:samples:colourSource``.
-COLOUR_SOURCES = ("primary", "secondary", "none")
+COLOUR_SOURCES = ("primary", "secondary", "none", "blend")
 #: Values of ``sedris:class``.
-LIGHT_CLASSES = ("Pyramid_Directional_Light", "Light_Rendering_Properties")
+LIGHT_CLASSES = ("Pyramid_Directional_Light", "Cone_Directional_Light", "Blend_Directional_Light",
+                 "Light_Rendering_Properties", "Infinite_Light", "Positional_Light", "Spot_Light")
 #: Values of ``sedris:lrp:displayType``.
 DISPLAY_TYPES = ("SE_PTLTDISPTYP_RASTER", "SE_PTLTDISPTYP_CALLIGRAPHIC")
 #: Values of ``sedris:transmittal:srf``.
@@ -43,37 +46,80 @@ class AttributeDef:
     allowed_tokens: tuple[str, ...] = ()
 
 
+#: The ``sedris:`` attributes of a light source.
+SOURCE_ATTRIBUTES: tuple[AttributeDef, ...] = (
+    AttributeDef("sedris:source:ambient", "color3d", "A light source's Ambient_Colour as RGB."),
+    AttributeDef("sedris:source:diffuse", "color3d", "A light source's Diffuse_Colour as RGB (also its "
+                 "inputs:color)."),
+    AttributeDef("sedris:source:specular", "color3d", "A light source's Specular_Colour as RGB."),
+    AttributeDef("sedris:source:applyToChildren", "bool", "Light source apply_to_children."),
+    AttributeDef("sedris:source:overridePositionalLights", "bool", "Light source override_positional_lights."),
+    AttributeDef("sedris:source:overrideInfiniteLights", "bool", "Light source override_infinite_lights."),
+    AttributeDef("sedris:source:activeLightValue", "bool", "Light source active_light_value (a run-time switch; "
+                 "it does not gate evaluation)."),
+    AttributeDef("sedris:source:lightDirection", "vector3d", "An Infinite_Light's SE_REFVEC_LIGHT_DIRECTION "
+                 "unit_vector, normalised as read (its prim's local -Z, exactly)."),
+    AttributeDef("sedris:source:radius", "double", "A Positional_ or Spot_Light's radius of influence in metres "
+                 "(0: unbounded)."),
+    AttributeDef("sedris:source:attenuation", "double3", "A Positional_ or Spot_Light's constant, linear and "
+                 "quadratic attenuation factors (a, b, c) of 1/(a + b·d + c·d²)."),
+    AttributeDef("sedris:spot:horizontalDropOffRate", "double", "Spot_Light horizontal_drop_off_rate."),
+    AttributeDef("sedris:spot:verticalDropOffRate", "double", "Spot_Light vertical_drop_off_rate."),
+)
+
+
+def _field_rows() -> tuple[AttributeDef, ...]:
+    """One row per class field that a light prim carries one for one, from the class description."""
+    from ..model import range_text, unit_text, usd_field_attributes
+    rows = []
+    for name, cls, field_name, info in usd_field_attributes():
+        annotation = info.annotation
+        if annotation is bool:
+            type_name, tokens = "bool", ()
+        elif annotation is float:
+            type_name, tokens = "double", ()
+        else:   # an enumerant
+            type_name, tokens = "token", tuple(typing.get_args(annotation))
+        bounds = " ".join(part for part in (range_text(info), unit_text(info)) if part)
+        default = "" if info.is_required() else f"; default {info.default!r}"
+        within = (" in " if bounds.startswith(("[", "(")) else " ") + bounds if bounds else ""
+        rows.append(AttributeDef(name, type_name, f"{cls} {field_name}{within}{default}.", tokens))
+    return tuple(rows)
+
+
+_FIELD_ROWS = _field_rows()
+
+
+def _rows_of(prefix: str) -> tuple[AttributeDef, ...]:
+    return tuple(row for row in _FIELD_ROWS if row.name.startswith(f"sedris:{prefix}:"))
+
+
 LIGHT_ATTRIBUTES: tuple[AttributeDef, ...] = (
-    AttributeDef("sedris:class", "token", "The light's directional behaviour class, or Light_Rendering_Properties "
-                 "for an omnidirectional light.", LIGHT_CLASSES),
-    AttributeDef("sedris:sourceId", "string", "The Point's id in its transmittal, or its JSON pointer when it has "
+    AttributeDef("sedris:class", "token", "The light's class: its directional behaviour, Light_Rendering_Properties "
+                 "for an omnidirectional light point, or the light source's class.", LIGHT_CLASSES),
+    AttributeDef("sedris:sourceId", "string", "The object's id in its transmittal, or its JSON pointer when it has "
                  "no id."),
     AttributeDef("sedris:lobe:horizontalWidth", "double", "Lobe_Data horizontal_width, radians (directional "
-                 "lights only)."),
+                 "lights and Spot_Light only)."),
     AttributeDef("sedris:lobe:verticalWidth", "double", "Lobe_Data vertical_width, radians (directional lights "
-                 "only)."),
-    AttributeDef("sedris:lobe:lightDirection", "vector3d", "SE_REFVEC_LIGHT_DIRECTION unit_vector, normalised as "
-                 "read (directional lights only)."),
-    AttributeDef("sedris:lobe:verticalAxis", "vector3d", "SE_REFVEC_VERTICAL_AXIS unit_vector, normalised as read "
-                 "(directional lights only)."),
-    AttributeDef("sedris:pyramid:useFullIntensity", "bool", "Pyramid_Directional_Light use_full_intensity."),
-    AttributeDef("sedris:pyramid:minimumColourIntensity", "double", "Pyramid_Directional_Light "
-                 "minimum_colour_intensity."),
-    AttributeDef("sedris:pyramid:invisibleBehind", "bool", "Pyramid_Directional_Light invisible_behind."),
+                 "and Spot_Light only)."),
+    AttributeDef("sedris:lobe:lightDirection", "vector3d", "SE_REFVEC_LIGHT_DIRECTION unit_vector, as read "
+                 "(directional lights and Spot_Light only)."),
+    AttributeDef("sedris:lobe:verticalAxis", "vector3d", "SE_REFVEC_VERTICAL_AXIS unit_vector, as read "
+                 "(directional lights and Spot_Light only)."),
+    *_rows_of("pyramid"), *_rows_of("cone"), *_rows_of("blend"),
     AttributeDef("sedris:primary:colour", "color3d", "The primary colour's RGB before any intensity."),
     AttributeDef("sedris:primary:fullIntensity", "double", "The primary colour's full intensity (a Colour_Index's "
                  "intensity_level; 1 for an Inline_Colour)."),
     AttributeDef("sedris:secondary:colour", "color3d", "The secondary colour's RGB (only when the light has one)."),
     AttributeDef("sedris:secondary:fullIntensity", "double", "The secondary colour's full intensity (only when the "
                  "light has one)."),
-    AttributeDef("sedris:lrp:displayType", "token", "Light_Rendering_Properties display_type.", DISPLAY_TYPES),
-    AttributeDef("sedris:lrp:candelaValue", "double", "Light_Rendering_Properties candela_value."),
-    AttributeDef("sedris:lrp:lightDiameter", "double", "Light_Rendering_Properties light_diameter."),
-    AttributeDef("sedris:lrp:lightExtinguishingRange", "double", "Light_Rendering_Properties "
-                 "light_extinguishing_range."),
-    AttributeDef("sedris:lrp:randomAreaLight", "bool", "Light_Rendering_Properties random_area_light."),
-    AttributeDef("sedris:lrp:activeLightValue", "bool", "Light_Rendering_Properties active_light_value (a run-time "
-                 "switch; it does not gate evaluation)."),
+    *_rows_of("lrp"),
+    *_rows_of("flashing"), *_rows_of("strobing"), *_rows_of("rotating"), *_rows_of("moving"),
+    AttributeDef("sedris:moving:direction", "vector3d", "Moving_Light_Behaviour SE_REFVEC_MOVEMENT_DIRECTION "
+                 "unit_vector, normalised as read."),
+    AttributeDef("sedris:twinkling", "bool", "Twinkling_Light_Behaviour: present (random in the DRM; evaluated and "
+                 "animated as steady)."),
     AttributeDef("sedris:samples:horizontalAngle", "double[]", "Evaluated samples: plane angle h, radians (NaN where "
                  "the evaluation gives none: an omnidirectional light's observer samples)."),
     AttributeDef("sedris:samples:verticalAngle", "double[]", "Evaluated samples: plane angle v, radians (NaN where "
@@ -81,7 +127,9 @@ LIGHT_ATTRIBUTES: tuple[AttributeDef, ...] = (
     AttributeDef("sedris:samples:intensity", "double[]", "Evaluated samples: the intensity seen."),
     AttributeDef("sedris:samples:colourSource", "token[]", "Evaluated samples: which colour is seen.",
                  COLOUR_SOURCES),
-)
+    AttributeDef("sedris:samples:primaryWeight", "double[]", "Evaluated samples of a Blend_Directional_Light: the "
+                 "primary colour's weight (NaN where nothing is seen)."),
+) + SOURCE_ATTRIBUTES
 
 TRANSMITTAL_ATTRIBUTES: tuple[AttributeDef, ...] = (
     AttributeDef("sedris:transmittal:name", "string", "The transmittal's name."),

@@ -36,7 +36,7 @@ from pxr import Gf, Sdf, Vt
 from ..lights import Light
 from . import placement
 from .errors import UsdImportError
-from .schema import LIGHT_API, AttributeDef
+from .schema import LIGHT_API, SOURCE_ATTRIBUTES  # noqa: F401  (the table lives with the others)
 
 INFINITE, POSITIONAL, SPOT = "Infinite_Light", "Positional_Light", "Spot_Light"
 SOURCE_CLASSES = (INFINITE, POSITIONAL, SPOT)
@@ -60,26 +60,6 @@ _COLOURS = (("Ambient_Colour", "ambient", "sedris:source:ambient"),
             ("Diffuse_Colour", "diffuse", "sedris:source:diffuse"),
             ("Specular_Colour", "specular", "sedris:source:specular"))
 
-#: The ``sedris:`` attributes of a light source, for the schema table (:mod:`sedris_light.usd.schema`).
-SOURCE_ATTRIBUTES: tuple[AttributeDef, ...] = (
-    AttributeDef("sedris:source:ambient", "color3d", "A light source's Ambient_Colour as RGB."),
-    AttributeDef("sedris:source:diffuse", "color3d", "A light source's Diffuse_Colour as RGB (also its "
-                 "inputs:color)."),
-    AttributeDef("sedris:source:specular", "color3d", "A light source's Specular_Colour as RGB."),
-    AttributeDef("sedris:source:applyToChildren", "bool", "Light source apply_to_children."),
-    AttributeDef("sedris:source:overridePositionalLights", "bool", "Light source override_positional_lights."),
-    AttributeDef("sedris:source:overrideInfiniteLights", "bool", "Light source override_infinite_lights."),
-    AttributeDef("sedris:source:activeLightValue", "bool", "Light source active_light_value (a run-time switch; "
-                 "it does not gate evaluation)."),
-    AttributeDef("sedris:source:lightDirection", "vector3d", "An Infinite_Light's SE_REFVEC_LIGHT_DIRECTION "
-                 "unit_vector, normalised as read (its prim's local -Z, exactly)."),
-    AttributeDef("sedris:source:radius", "double", "A Positional_ or Spot_Light's radius of influence in metres "
-                 "(0: unbounded)."),
-    AttributeDef("sedris:source:attenuation", "double3", "A Positional_ or Spot_Light's constant, linear and "
-                 "quadratic attenuation factors (a, b, c) of 1/(a + b·d + c·d²)."),
-    AttributeDef("sedris:spot:horizontalDropOffRate", "double", "Spot_Light horizontal_drop_off_rate."),
-    AttributeDef("sedris:spot:verticalDropOffRate", "double", "Spot_Light vertical_drop_off_rate."),
-)
 
 
 def is_source(light: Light) -> bool:

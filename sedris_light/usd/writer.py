@@ -54,7 +54,9 @@ from .. import atomic
 from ..errors import OutputError
 from ..lights import Light
 from . import placement
-from .attributes import LightAttributes, Where, author, identical, in_table_order, light_attributes, sample_arrays
+from .animation import animation_span, author_animation, layer_time_metadata
+from .attributes import (LightAttributes, Where, author, identical, in_table_order, intensity_of, light_attributes,
+                         sample_arrays)
 from .errors import UsdExportError, usd_reason
 from .naming import LIGHTS_PER_CHUNK, TYPES_ROOT, UniqueNames, chunk_name, type_name
 from .schema import SRFS, TRANSMITTAL_API
@@ -80,12 +82,14 @@ class LightSamples:
     """Evaluated samples of one light, as plain arrays of equal length (lists, tuples or numpy arrays).
 
     ``horizontal_angle`` and ``vertical_angle`` in radians (NaN where the evaluation has none, as for an
-    omnidirectional light's observer samples); ``colour_source`` each one of ``primary``, ``secondary``, ``none``.
+    omnidirectional light's observer samples); ``colour_source`` each one of ``primary``, ``secondary``, ``blend``,
+    ``none``; ``primary_weight`` the primary's weight (a Blend light's samples need it; NaN where nothing is seen).
     """
     horizontal_angle: Sequence[float]
     vertical_angle: Sequence[float]
     intensity: Sequence[float]
     colour_source: Sequence[str]
+    primary_weight: Sequence[float] | None = None
 
 
 #: Samples for :func:`write_stage`: a mapping from (group index, light index) to samples, or a function of
@@ -106,6 +110,10 @@ class StageSummary:
     ies_files: tuple[Path, ...] = field(default=())
     layout: str = LAYOUTS[0]
     type_count: int = 0
+    #: What the writer had to approximate (a behaviour too fast to sample exactly), one line each.
+    notes: tuple[str, ...] = ()
+    #: The animated span (seconds), or None when the stage is not animated.
+    time_span: tuple[float, float] | None = None
 
 
 GroupLike = Union[LightGroup, tuple[str, str, Sequence[Light]]]
@@ -115,7 +123,8 @@ def write_stage(groups: Iterable[GroupLike], target: str | os.PathLike, *, sourc
                 samples: SamplesSource | None = None, ies_tolerance: float | None = None,
                 ies_folder: str | os.PathLike | None = None,
                 scale_intensity_by_candela: bool = False, layout: str = LAYOUTS[0],
-                progress: Progress | None = None, force: bool = False) -> StageSummary:
+                progress: Progress | None = None, force: bool = False,
+                time_span: tuple[float, float] | None = None, animation: bool = True) -> StageSummary:
     """Write the lights of ``groups`` (one per input transmittal) to the stage ``target`` (.usda or .usdc).
 
     ``groups``: :class:`LightGroup` objects or ``(name, srf, lights)`` tuples, all of one SRF.
@@ -130,6 +139,9 @@ def write_stage(groups: Iterable[GroupLike], target: str | os.PathLike, *, sourc
     light); the module describes both.
     ``progress``: see :data:`Progress`.
     ``force``: replace a read-only target (and read-only profiles), which are refused otherwise.
+    ``time_span``: (start, end) seconds of the animation of the lights' time behaviours (default: from 0 to the
+    largest delay + period, at most 600 s); ``animation``: False writes no time samples
+    (:mod:`sedris_light.usd.animation` says what a client sees).
 
     The write is atomic: the stage goes to a temporary file beside ``target``, renamed into place at the end. Raises
     :class:`~sedris_light.errors.OutputError` for a bad target (other suffix, a folder, a missing folder) and
@@ -167,7 +179,7 @@ def write_stage(groups: Iterable[GroupLike], target: str | os.PathLike, *, sourc
         written = author_layer(layer, group_list, srf=srf, sources=sources, version=version,
                                samples=_samples_lookup(samples), ies_assets=ies_assets,
                                scale_intensity_by_candela=scale_intensity_by_candela, layout=layout,
-                               progress=progress)
+                               progress=progress, time_span=time_span, animation=animation)
         if progress is not None:
             progress("saving", 0, 1)
         atomic.write_with(target_path, lambda tmp: _export(layer, tmp, target_path), force=force,
@@ -176,21 +188,25 @@ def write_stage(groups: Iterable[GroupLike], target: str | os.PathLike, *, sourc
             progress("saving", 1, 1)
     return StageSummary(target=target_path, light_count=sum(len(g.lights) for g in group_list),
                         group_paths=tuple(written.group_paths), ies_files=ies_files, layout=layout,
-                        type_count=written.type_count)
+                        type_count=written.type_count, notes=tuple(written.notes), time_span=written.time_span)
 
 
 @dataclass(frozen=True, slots=True)
 class AuthoredLayer:
-    """What :func:`author_layer` authored: the groups' prim paths and the number of compact types."""
+    """What :func:`author_layer` authored: the groups' prim paths, the number of compact types, the animation's
+    notes and span."""
     group_paths: list[str]
     type_count: int
+    notes: list[str] = field(default_factory=list)
+    time_span: tuple[float, float] | None = None
 
 
 def author_layer(layer: Sdf.Layer, groups: Sequence[LightGroup], *, srf: str | None, sources: Sequence[str],
                  version: str, samples: Callable[[int, int, Light], LightSamples | None] | None = None,
                  ies_assets: Mapping[tuple[int, int], str] | None = None,
                  scale_intensity_by_candela: bool = False, layout: str = LAYOUTS[0],
-                 progress: Progress | None = None) -> AuthoredLayer:
+                 progress: Progress | None = None, time_span: tuple[float, float] | None = None,
+                 animation: bool = True) -> AuthoredLayer:
     """Author the whole stage into ``layer`` (which must be empty and have no stage open on it).
 
     ``ies_assets`` maps (group index, light index) to the asset path of the light's IES profile.
@@ -204,6 +220,10 @@ def author_layer(layer: Sdf.Layer, groups: Sequence[LightGroup], *, srf: str | N
         layer_data["srf"] = srf
     layer.customLayerData = {"sedris_light": layer_data}
 
+    span = animation_span((light for g in groups for light in g.lights), time_span) if animation else None
+    if span is not None:
+        layer_time_metadata(layer, span)
+    notes: list[str] = []
     world = Sdf.PrimSpec(layer, WORLD, Sdf.SpecifierDef, "Xform")
     placer = _CompactLayout(layer) if layout == "compact" else _FlatLayout()
     counter = _Counter(sum(len(g.lights) for g in groups), progress)
@@ -214,9 +234,9 @@ def author_layer(layer: Sdf.Layer, groups: Sequence[LightGroup], *, srf: str | N
         group_spec = _author_group(world, group_names.claim(group.name), group, origin)
         paths.append(str(group_spec.path))
         _author_lights(group_spec, group_index, group, origin, samples, ies_assets or {},
-                       scale_intensity_by_candela, placer, counter)
+                       scale_intensity_by_candela, placer, counter, span, notes)
     placer.finish()
-    return AuthoredLayer(paths, placer.type_count)
+    return AuthoredLayer(paths, placer.type_count, notes, span)
 
 
 # -- groups --------------------------------------------------------------------------------------------------------
@@ -267,7 +287,8 @@ def _author_lights(group_spec: Sdf.PrimSpec, group_index: int, group: LightGroup
                    origin: tuple[float, float, float],
                    samples: Callable[[int, int, Light], LightSamples | None] | None,
                    ies_assets: Mapping[tuple[int, int], str], scale_intensity_by_candela: bool,
-                   placer: "_FlatLayout | _CompactLayout", counter: _Counter) -> None:
+                   placer: "_FlatLayout | _CompactLayout", counter: _Counter,
+                   span: tuple[float, float] | None = None, notes: list[str] | None = None) -> None:
     lights = group.lights
     names = UniqueNames()
     chunk_count = -(-len(lights) // LIGHTS_PER_CHUNK)
@@ -286,8 +307,19 @@ def _author_lights(group_spec: Sdf.PrimSpec, group_index: int, group: LightGroup
                 where = Where(origin, asset,
                               sample_arrays(light_samples, light) if light_samples is not None else None,
                               scale_intensity_by_candela)
-            place(chunk, names.claim(light.source_id), light, light_attributes(light, where))
+            attributes = light_attributes(light, where)
+            path = place(chunk, names.claim(light.source_id), light, attributes)
+            if span is not None and light.has_time_behaviour:
+                # Time samples go on the light's own prim, whichever layout (a compact class holds defaults only).
+                own = dict((a.name, v) for a, v in attributes.own)
+                notes += author_animation(group_spec.layer.GetPrimAtPath(path), light, span,
+                                          _authored_intensity(light, where), own["xformOp:translate"],
+                                          own["xformOp:orient"])
         counter.add(stop - start)
+
+
+def _authored_intensity(light: Light, where: Where) -> float:
+    return intensity_of(light, where)
 
 
 class _FlatLayout:
@@ -301,6 +333,7 @@ class _FlatLayout:
         prim = Sdf.PrimSpec(chunk, name, Sdf.SpecifierDef, attributes.prim_type)
         prim.SetInfo("apiSchemas", _schema_list(self._schemas, attributes.api_schemas))
         author(prim, in_table_order(attributes))
+        return prim.path
 
     def finish(self) -> None:
         pass
@@ -355,6 +388,7 @@ class _CompactLayout:
                               if not identical(item[1], held))
             if differing:
                 author(self._layer.GetPrimAtPath(path), differing)
+        return path
 
     def _new_type(self, light: Light, attributes: LightAttributes) -> _Type:
         if self._root is None:
