@@ -130,7 +130,11 @@ def test_command_line_limits(tmp_path, cli):
     assert check_bytes(out.read_bytes(), str(out)).ok
 
 
-def test_sizes_and_defaults():
+def test_sizes_and_defaults(cli):
+    code, out, _ = cli("import", "--help")
+    help_text = " ".join(out.split())
+    assert code == 0 and f"(default {DEFAULT_MAX_LIGHTS:,})" in help_text
+    assert f"(default {format_size(DEFAULT_MEMORY_LIMIT)})" in help_text and f"(default {DEFAULT_CPU_LIMIT:g})" in help_text
     assert [parse_size(t) for t in ("4G", "4GiB", "4 gb", "512M", "1.5G", "123")] == \
         [4 << 30, 4 << 30, 4 << 30, 512 << 20, 3 << 29, 123]
     with pytest.raises(ValueError):

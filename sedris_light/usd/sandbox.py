@@ -17,9 +17,11 @@ Whatever happens to the child (a crash, a limit, a hang, an exception) comes bac
 come back goes through :func:`sedris_light.api.check_bytes`, the checker of every input, and its issues are located
 on the stage (prim path and attribute) before anything is returned: what import writes validates.
 
-What the limits allow, measured on a flat stage (every value on every light; 2 cores): reading takes about 8 kB of
-memory and 0.17 ms of CPU per light on top of USD's 1 GiB, so the defaults read some 400,000 lights; a compact
-stage (lights inheriting shared values) takes less of both.
+What the limits allow, measured on a flat stage (every value on every light; 100,000 lights, 2 busy cores): the
+child uses about 8 kB of memory and 0.25 ms of CPU a light (880 MB resident and 22-26 s in all), its address
+space about 1 GiB more (USD's libraries and threads), so the default limits hold some 380,000 lights, above the
+default cap of 200,000; a compact stage (lights
+inheriting shared values) takes less of both. The checker then needs about 14 kB a light in the calling process.
 """
 from __future__ import annotations
 
