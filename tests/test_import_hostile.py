@@ -9,6 +9,11 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import os
+import signal
+import subprocess
+import sys
+import time
 
 import pytest
 
@@ -325,3 +330,42 @@ def test_a_stage_with_very_many_bad_values_lists_the_first_and_counts_the_rest(t
     lines = caught.value.located().splitlines()
     assert len(lines) == 21 and lines[-1] == f"{path} — and 10 more errors", lines[-2:]
     assert caught.value.issue_count == 30
+
+
+def _readers_of(path) -> list[int]:
+    """The processes whose command line names ``path``: the stage readers still reading it."""
+    found = []
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                with open(f"/proc/{entry}/cmdline", "rb") as fh:
+                    if str(path).encode() in fh.read():
+                        found.append(int(entry))
+            except OSError:
+                pass
+    return found
+
+
+@pytest.mark.parametrize("how", [signal.SIGINT, signal.SIGTERM, signal.SIGKILL], ids=["ctrl-c", "term", "kill"])
+def test_stopping_the_command_stops_its_reader(tmp_path, how):
+    """Ctrl-C and SIGTERM: the command kills its child and exits as interrupted; kill -9 (no clean-up possible):
+    the child dies with its parent (PR_SET_PDEATHSIG) instead of reading on."""
+    stage = attacks.many_lights_usda(tmp_path / "slow.usda", chunks=150)  # 150,000 lights: many seconds to read
+    out = tmp_path / "back.json"
+    process = subprocess.Popen([sys.executable, "-m", "sedris_light_cli.main", "import", str(stage), "-o", str(out)],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 60
+    while not [pid for pid in _readers_of(stage) if pid != process.pid]:  # the reader has started
+        assert process.poll() is None and time.monotonic() < deadline, process.communicate()
+        time.sleep(0.05)
+    time.sleep(0.5)
+    process.send_signal(how)
+    _, stderr = process.communicate(timeout=60)
+    if how == signal.SIGKILL:
+        assert process.returncode == -signal.SIGKILL
+    else:
+        assert process.returncode == 128 + how and "Traceback" not in stderr, stderr
+    while _readers_of(stage):
+        assert time.monotonic() < deadline, "the stage reader outlived the command"
+        time.sleep(0.05)
+    assert not out.exists()
