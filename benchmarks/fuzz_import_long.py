@@ -14,9 +14,9 @@ The record (2 busy cores, 2 GiB and 10 s a stage):
   (``pxrInternal_v0_26_11__pxrReserved___pegtl::…``, three underscores, so the cleaning missed it); fixed;
 - 3 minutes: 2,500 stages, no failure;
 - 10 minutes on the final code: 6,400 stages (bytes 2,200, text 2,200, specs 2,000), no failure: 1,527 imported
-  and validated, 1,481 refused with located issues (field-type 878, field-missing 279, field-range 133, ...),
-  3,123 not readable as USD or not a sedris-light stage, 56 crashes of USD (a prim nested 70,000 deep) and 32 USD
-  errors past the open, each one clean message.
+  and validated, 1,410 refused with located issues (field-type 878, field-missing 279, field-range 133, ...),
+  3,123 not readable as USD (or referring to other files), 252 not a sedris-light stage, 56 crashes of USD (a
+  prim nested 70,000 deep) and 32 USD errors past the open, each one clean message.
 """
 from __future__ import annotations
 
