@@ -19,10 +19,10 @@ from pathlib import Path
 
 import numpy as np
 
-from . import numerics
+from .numerics import SOURCE_BLEND
 from .atomic import check_target, write_with
 from .behaviours import rule_for
-from .errors import PlotError, SedrisLightError  # noqa: F401
+from .errors import PlotError
 from .lights import Light
 from .paths import shown
 
@@ -81,8 +81,15 @@ def plot_lobe(light: Light, path: str | os.PathLike, *, force: bool = False) -> 
 
     angles, intensity, source, valid, extent = lobe_image(light)
     palette = np.array([(0.0, 0.0, 0.0), light.primary.rgb,
-                        light.secondary.rgb if light.secondary is not None else (0.0, 0.0, 0.0)])
+                        light.secondary.rgb if light.secondary is not None else (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)])
     seen = palette[source] * np.nan_to_num(intensity)[..., None]
+    blended = source == SOURCE_BLEND
+    if blended.any():   # the displayed colour of a blend: w·I_P·c_P + (1 − w)·I_S·c_S
+        h, v = np.meshgrid(angles, angles)
+        _, _, weight = rule_for(light.directional_class).from_angles(light, h[blended], v[blended])
+        secondary = light.secondary or light.primary
+        seen[blended] = (weight[:, None] * light.primary.full_intensity * np.array(light.primary.rgb) +
+                         (1.0 - weight[:, None]) * secondary.full_intensity * np.array(secondary.rgb))
     seen[~valid] = _NO_DIRECTION_GREY
     deg = math.degrees(extent)
     box = (-deg, deg, -deg, deg)
@@ -108,11 +115,20 @@ def plot_lobe(light: Light, path: str | os.PathLike, *, force: bool = False) -> 
         if light.secondary is not None:
             handles.insert(1, Patch(color=light.secondary.rgb, label="secondary"))
         if light.lobe is not None:
-            a = math.degrees(light.lobe.horizontal_width / 2)
-            b = math.degrees(light.lobe.vertical_width / 2)
+            edge_h, edge_v, label = lobe_edge(light)
             for axes in (seen_axes, intensity_axes):
-                axes.plot([-a, a, a, -a, -a], [-b, -b, b, b, -b], color="tab:orange", linewidth=1.2)
-            handles.append(Line2D([], [], color="tab:orange", label="lobe edge (|h| = a, |v| = b)"))
+                axes.plot(np.degrees(edge_h), np.degrees(edge_v), color="tab:orange", linewidth=1.2)
+            handles.append(Line2D([], [], color="tab:orange", label=label))
+            planes = section_planes(light)
+            for axes in (seen_axes, intensity_axes):
+                for offset in planes:
+                    a = math.degrees(light.lobe.horizontal_width / 2)
+                    axes.plot([-min(a, deg), min(a, deg)], [math.degrees(offset)] * 2, color="tab:red",
+                              linewidth=1.0, linestyle="--")
+            if planes:
+                handles.append(Line2D([], [], color="tab:red", linestyle="--",
+                                      label="blend planes (v = U, v = L)" if len(planes) == 2 else
+                                      "section plane (v = offset)"))
         for axes in (seen_axes, intensity_axes):
             axes.set_xlim(-deg, deg)
             axes.set_ylim(-deg, deg)
@@ -125,12 +141,39 @@ def plot_lobe(light: Light, path: str | os.PathLike, *, force: bool = False) -> 
         write_with(path, lambda tmp: figure.savefig(tmp, format=fmt, dpi=110), force=force)
 
 
+def lobe_edge(light: Light, points: int = 721) -> tuple[np.ndarray, np.ndarray, str]:
+    """The lobe's edge in plane angles (h, v) radians, and its legend: the rectangle |h| = a, |v| = b of a pyramid or
+    a blend; the ellipse rho = 1 of a cone (theta(phi) = 1 / sqrt((cos phi / a)^2 + (sin phi / b)^2) about the axis,
+    each direction then read as its plane angles)."""
+    a = light.lobe.horizontal_width / 2
+    b = light.lobe.vertical_width / 2
+    if light.directional_class in ("Cone_Directional_Light", "Spot_Light") and a > 0 and b > 0:
+        phi = np.linspace(0.0, 2.0 * math.pi, points)
+        theta = np.minimum(math.pi, 1.0 / np.sqrt((np.cos(phi) / a) ** 2 + (np.sin(phi) / b) ** 2))
+        x, y, z = np.sin(theta) * np.cos(phi), np.sin(theta) * np.sin(phi), np.cos(theta)
+        return np.arctan2(x, z), np.arctan2(y, z), "lobe edge (rho = 1)"
+    return (np.array([-a, a, a, -a, -a]), np.array([-b, -b, b, b, -b]), "lobe edge (|h| = a, |v| = b)")
+
+
+def section_planes(light: Light) -> tuple[float, ...]:
+    """The plane offsets (v) that split a lobe into sections: a blend's upper and lower plane, a cone's plane."""
+    if light.directional_class == "Blend_Directional_Light":
+        return (light.upper_plane_angular_offset, light.lower_plane_angular_offset)
+    if light.directional_class == "Cone_Directional_Light" and light.has_plane:
+        return (light.plane_angular_offset,)
+    return ()
+
+
 def _caption(light: Light) -> str:
     name = light.source_id
     if light.lobe is None:
         return f"{name}: omnidirectional, primary at {light.primary.full_intensity:g} everywhere"
     lobe = light.lobe
-    falloff = "full intensity in the lobe" if light.use_full_intensity else "linear falloff"
+    kind = {"Cone_Directional_Light": "cone", "Blend_Directional_Light": "blend",
+            "Spot_Light": "spot"}.get(light.directional_class, "")
+    falloff = ("blended between planes" if kind == "blend" else
+               "full intensity in the lobe" if light.use_full_intensity else "linear falloff")
     behind = ", invisible behind" if light.invisible_behind else ""
-    return (f"{name}: {math.degrees(lobe.horizontal_width):.4g}° x {math.degrees(lobe.vertical_width):.4g}° lobe, "
+    return (f"{name}: {math.degrees(lobe.horizontal_width):.4g}° x {math.degrees(lobe.vertical_width):.4g}° "
+            f"{kind + ' ' if kind else ''}lobe, "
             f"{falloff}, full {light.primary.full_intensity:g}, min {light.minimum_colour_intensity:g}{behind}")
