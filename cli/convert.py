@@ -6,6 +6,8 @@ from pathlib import Path
 
 import click
 
+from sedris_light.paths import shown
+
 from . import firstrun
 from .common import STDIN_NAME, Progress, note, on_terminal, plural, read_transmittals
 from .options import STDIO, AsciiFloat, InputOptions, common_options, force_option, input_options, need_input_format
@@ -119,7 +121,7 @@ def run_convert(options: ConvertOptions) -> None:
         note(f"{options.output}: {text}", options.common)
     n = summary.light_count
     ies = f" and {len(summary.ies_files)} IES {plural(len(summary.ies_files), 'profile')}" if summary.ies_files else ""
-    note(f"wrote {n} {plural(n, 'light')} to {summary.target}{ies}", options.common)
+    note(f"wrote {n} {plural(n, 'light')} to {shown(summary.target)}{ies}", options.common)
 
 
 def _stem(path: str) -> str:

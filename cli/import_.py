@@ -6,6 +6,8 @@ from pathlib import Path
 
 import click
 
+from sedris_light.paths import shown
+
 from .common import note, plural, show_warnings, to_stdout, write_data
 from .options import INPUT_FORMATS, InputOptions, force_option, quiet_option, strict_option
 
@@ -102,4 +104,4 @@ def run_import(options: ImportOptions) -> None:
     write_data(data, options.output, options.force)
     if not to_stdout(options.output):
         count = len(loaded.lights)
-        note(f"wrote {count} {plural(count, 'light')} to {options.output}", options.common)
+        note(f"wrote {count} {plural(count, 'light')} to {shown(options.output)}", options.common)

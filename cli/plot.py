@@ -5,6 +5,8 @@ from dataclasses import dataclass
 
 import click
 
+from sedris_light.paths import shown
+
 from .common import note, read_transmittals
 from .evaluate import select_lights
 from .options import InputOptions, common_options, force_option, input_options, need_input_format
@@ -43,4 +45,4 @@ def run_plot(options: PlotOptions) -> None:
     (loaded,) = read_transmittals([options.input], options.common)
     (light,) = select_lights(loaded.lights, (options.light_id,), loaded.path)
     plot_lobe(light, options.output, force=options.force)
-    note(f"wrote {options.output}", options.common)
+    note(f"wrote {shown(options.output)}", options.common)
