@@ -1,4 +1,4 @@
-"""Evaluation speed and accuracy (SPEC 7, issue 6's eval_* figures), as ratios measured in one run.
+"""Evaluation speed and accuracy (docs/PERFORMANCE.md: the eval_* figures), as ratios measured in one run.
 
     python benchmarks/eval_bench.py [--n 10000000] [--threads 1] [--repeat 7] [--chunks] [--accuracy 3000]
 
@@ -11,11 +11,11 @@ Prints one ``name: value`` line per figure:
   runs taken in alternation. Both write into buffers allocated once (the first touch of fresh pages is not
   evaluation); eval_stream_ratio_fresh_output gives the library's rate with fresh outputs.
 * eval_inside_stream_ratio: the same with every observer inside the lobe (the worst case: one arctangent a sample).
-* eval_numpy_stream_ratio: the plain-numpy SPEC 4 (atan2 of every sample, chunked) on the same arrays.
+* eval_numpy_stream_ratio: the plain-numpy rule (atan2 of every sample, chunked) on the same arrays.
 * eval_python_speedup: the library's rate over a plain Python loop (math.atan2 per sample, same semantics), timed
   on a slice of the arrays.
 * eval_max_abs_error: the worst absolute error against the 50-digit reference in tests/mp_reference.py over random,
-  near-axis, near-edge, behind and geocentric samples (excluding, as SPEC 4 does, 1e-12 rad about a jump).
+  near-axis, near-edge, behind and geocentric samples (excluding, as docs/EVALUATION.md does, 1e-12 rad about a jump).
 * with --chunks: eval_chunk_<size>_stream_ratio for a range of chunk sizes (how DEFAULT_CHUNK was chosen).
 """
 from __future__ import annotations
@@ -104,7 +104,7 @@ def best_alternating(functions, repeat):
 
 
 def python_loop(light: Light, xs, ys, zs):
-    """SPEC 4 per sample with math.atan2: the plain Python loop the product is compared with."""
+    """The rule per sample with math.atan2: the plain Python loop the product is compared with."""
     r, u, f = numerics.exact_frame(light.lobe.light_direction, light.lobe.vertical_axis)
     lx, ly, lz = light.position
     a, b = light.lobe.horizontal_width / 2, light.lobe.vertical_width / 2

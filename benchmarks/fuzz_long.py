@@ -8,7 +8,7 @@ script prints the minimal input and goes on to the next property). At the end: h
 many were valid and reached evaluation, export and the read-back, and every failure. Exit 1 if anything failed.
 Not a timed benchmark: it lives here because it is run on demand, not in CI.
 
-The record (issue 7; 2 CPUs):
+The record (hostile input; 2 CPUs):
 - 78,990 inputs in 425 s found three bugs, all fixed: ``"associations": null`` (any falsy non-list) on a
   Colour_Index skipped the type check and the rule raised TypeError (exit 3); an XML attribute named ``:green``
   was read by the fast target-parser path, whose lazy locator then re-parsed the file as a tree, which refused

@@ -1,15 +1,15 @@
-"""Speed against accuracy for ways of evaluating a light (issue 6's chart), and IES grid step against error.
+"""Speed against accuracy for ways of evaluating a light (the speed-accuracy chart), and IES grid step against error.
 
     python benchmarks/methods.py [--n 10000000] [--accuracy 3000] [--repeat 5] [--chart docs/speed-accuracy.png]
 
-Every method computes SPEC 4's intensity and colour per observer position from three coordinate arrays, for the
+Every method computes the intensity and colour per observer position from three coordinate arrays, for the
 benchmark light of eval_bench.py (a 40 x 20 degree lobe falling off linearly from 0.9 to 0.2, a red secondary).
 They differ in how they get the plane angles, and in their arithmetic:
 
 * ``library``: sedris_light.pyramid.observer_intensity, the fused kernel (blocks of DEFAULT_CHUNK samples, tangent
   comparisons, one atan inside the lobe, double-double components near the poles);
 * ``library_unchunked``: the same kernel over the whole array as one block (each pass streams all of it);
-* ``numpy``: pyramid.observer_intensity_numpy, SPEC 4 written literally in numpy (atan2 of every sample);
+* ``numpy``: pyramid.observer_intensity_numpy, the rule written literally in numpy (atan2 of every sample);
 * ``atan2_loop``: a plain compiled loop (numba), atan2 of each component pair, then the rules;
 * ``float32``: the same loop in single precision, from float32 positions (what a float32 pipeline stores);
 * ``acos``: the loop with h = acos(z / |(x, z)|), the angle from a normalised dot product, and v alike;
@@ -28,7 +28,7 @@ threads=1). The Python loop is timed on a slice. Worst error: the largest absolu
 50-digit reference (tests/mp_reference.py) over eval_bench's accuracy set, random, near-axis, near-edge and
 just-behind samples around a local light, with a band of samples 1e-12 to 0.1 rad either side of the lobe's edges
 (the "local" set), and observers 0.5 to 1.5 m from a light at geocentric
-coordinates (the "geocentric" set), leaving out, as SPEC 4 does, samples within 1e-12 rad of a jump. Colour is
+coordinates (the "geocentric" set), leaving out, as docs/EVALUATION.md does, samples within 1e-12 rad of a jump. Colour is
 counted apart: a method that misjudges an edge shows the wrong colour within some distance of it (the intensity on
 both sides of this lobe's edges is 0.2, so the intensity error does not show it); ``_wrong_colour_<part>`` counts
 those samples and ``_wrong_colour_edge_distance_<part>`` gives the farthest of them from a jump, in radians.
@@ -83,7 +83,7 @@ SHORT = {"library": "sedris-light", "library_unchunked": "unchunked", "numpy": "
 
 def _parameters(light, dtype=np.float64) -> np.ndarray:
     """One light as the loops read it: position, frame (correctly rounded, numerics.exact_frame), half-widths,
-    the pyramid's values and SPEC 4's outside value and colour."""
+    the pyramid's values and the rule's outside value and colour."""
     r, u, f = numerics.exact_frame(light.lobe.light_direction, light.lobe.vertical_axis)
     outside = pyramid._outside(light)
     rng = light.light_extinguishing_range
@@ -100,7 +100,7 @@ def _kernels() -> dict:
     jit = numba.njit(cache=False, nogil=True, fastmath=False)
 
     def loop_with(angles):
-        """A plain loop: frame components, the method's |h| and |v|, then SPEC 4's rules literally."""
+        """A plain loop: frame components, the method's |h| and |v|, then the rules literally."""
         @jit
         def kernel(px, py, pz, p, out_i, out_s):
             lx, ly, lz = p[0], p[1], p[2]
@@ -404,7 +404,7 @@ def chart(path: str, rates: dict, worst: dict, front: list[str], ies_rows, ies_l
     ax.fill_between(xs, ys, top, step=None, color="grey", alpha=0.08, zorder=0)
     ax.plot(xs, ys, color="black", lw=1.2, ls="--", zorder=2,
             label="Pareto front: " + ", ".join(LABELS[n] for n in front) + " (the shaded region is dominated)")
-    ax.axhline(1e-12, color="crimson", lw=1.2, label="SPEC 4 bar: 1e-12")
+    ax.axhline(1e-12, color="crimson", lw=1.2, label="accuracy bar: 1e-12")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_ylim(FLOOR / 3, 3.0)

@@ -1,4 +1,4 @@
-"""Reading and validating a large transmittal (SPEC 7, issue 6's parse_* figures), as ratios measured in one run.
+"""Reading and validating a large transmittal (docs/PERFORMANCE.md: the parse_* figures), as ratios measured in one run.
 
     python benchmarks/parse_bench.py [--lights 100000] [--quick] [--repeat 5]
 

@@ -2,9 +2,8 @@
 or stdout, and progress on a terminal."""
 from __future__ import annotations
 
-import contextlib
 import sys
-from typing import Iterable, Iterator
+from typing import Iterable
 
 import click
 

@@ -1,4 +1,4 @@
-"""Write ``schemas/transmittal.xsd``: the XSD 1.0 of the XML encoding of ``sedris-light/1`` (SPEC 2 and 3).
+"""Write ``schemas/transmittal.xsd``: the XSD 1.0 of the XML encoding of ``sedris-light/1`` (docs/FORMAT.md).
 
 Everything about the classes (their fields, types, ranges, defaults, components and counts) comes from the class
 description, ``sedris_light/model.py``; this module knows only how to say it in XSD 1.0. Regenerate with
@@ -7,7 +7,7 @@ committed schema differs from what this script writes.
 
 Why a generator and not a hand-written file:
 
-* The ~290 DRM class names that SPEC 3 does not model must be accepted (the validator warns and passes over them)
+* The ~290 DRM class names that docs/FORMAT.md does not model must be accepted (the validator warns and passes over them)
   while any other name is rejected (a misspelt class is an error). ``xs:any`` cannot tell the two apart, so every
   name is declared, from ``drm-classes.txt``.
 * XSD 1.0 cannot give one attribute both a lexical grammar and a numeric range: every numeric built-in type
@@ -55,7 +55,7 @@ getcontext().prec = 200  # thresholds are dyadic rationals: exact as decimals wi
 # XSD regular expressions are anchored to the whole value; [0-9] and not \d, which matches any Unicode digit.
 
 EXPONENT = r"[eE][+-]?[0-9]+"
-#: SPEC 2: a real is a JSON number.
+#: docs/FORMAT.md: a real is a JSON number.
 REAL = rf"-?(0|[1-9][0-9]*)(\.[0-9]+)?({EXPONENT})?"
 #: Negative zero in any spelling: -0.0 >= 0 holds, so it is inside every range that starts at 0.
 NEGATIVE_ZERO = rf"-0(\.0+)?({EXPONENT})?"
@@ -157,7 +157,7 @@ def at_most_pattern(bound: float) -> str:
     return "|".join(f"({o})" for o in options)
 
 
-#: SPEC 2: integers are decimal digits with an optional sign; SE_Integer_Positive is >= 1.
+#: docs/FORMAT.md: integers are decimal digits with an optional sign; SE_Integer_Positive is >= 1.
 POSITIVE_INTEGER = r"\+?0*[1-9][0-9]*"
 #: Vectors: exactly three reals, single spaces between them (the reader splits on one space).
 VECTOR_3 = f"({REAL}) ({REAL}) ({REAL})"
@@ -527,7 +527,7 @@ def build(names: list[str]) -> ET.ElementTree:
     documentation(schema, SCHEMA_DOC)
 
     # --- simple types
-    schema.append(ET.Comment(" Values (SPEC 2): every type derives from xs:string so that no white space is "
+    schema.append(ET.Comment(" Values (docs/FORMAT.md): every type derives from xs:string so that no white space is "
                              "collapsed away. "))
     for name, values in ENUMERATIONS.items():
         simple = xs("simpleType", schema, name=name)
@@ -543,7 +543,7 @@ def build(names: list[str]) -> ET.ElementTree:
     documentation(simple, "An object's id: a non-empty string (an id with a space cannot be referred to in XML).")
     xs("minLength", xs("restriction", simple, base="xs:string"), value="1")
     simple = xs("simpleType", schema, name="NoAssociations")
-    documentation(simple, "SPEC 3 gives associations to Colour_Index only; elsewhere the attribute may stand only "
+    documentation(simple, "docs/FORMAT.md gives associations to Colour_Index only; elsewhere the attribute may stand only "
                   "empty, the JSON form's [].")
     xs("length", xs("restriction", simple, base="xs:string"), value="0")
     group = xs("attributeGroup", schema, name="ObjectId")
@@ -570,7 +570,7 @@ def build(names: list[str]) -> ET.ElementTree:
                "(and then leaves aside) any other modelled class it finds there.",
                [(n, TYPE_OF[n]) for n in MODELLED] + [(n, "DRM_Container") for n in unmodelled])
     skipped = [(n, "DRM_Skipped") for n in unmodelled]
-    flat_group(schema, "NotModelled", "DRM classes that SPEC 3 does not model, inside a modelled object: passed "
+    flat_group(schema, "NotModelled", "DRM classes that docs/FORMAT.md does not model, inside a modelled object: passed "
                "over.", skipped)
     flat_group(schema, "NotModelledInLightRenderingProperties", "As NotModelled, without the behaviours not "
                "modelled yet: skipping those would export a wrong light, so they are errors here.",
@@ -579,12 +579,12 @@ def build(names: list[str]) -> ET.ElementTree:
                [(n, "DRM_Skipped") for n in names])
     # --- unmodelled classes
     container = xs("complexType", schema, name="DRM_Container")
-    documentation(container, "A DRM class that SPEC 3 does not model, at the top level or in another such class: "
+    documentation(container, "A DRM class that docs/FORMAT.md does not model, at the top level or in another such class: "
                   "looked through for lights. Any attributes; no text.")
     others(container, "InsideContainer")
     xs("anyAttribute", container, processContents="skip")
     passed = xs("complexType", schema, name="DRM_Skipped")
-    documentation(passed, "A DRM class that SPEC 3 does not model, inside a modelled object: passed over with its "
+    documentation(passed, "A DRM class that docs/FORMAT.md does not model, inside a modelled object: passed over with its "
                   "subtree. Any attributes; no text.")
     others(passed, "AnyDRMClass")
     xs("anyAttribute", passed, processContents="skip")

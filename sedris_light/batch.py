@@ -77,7 +77,7 @@ class Report:
 
     @property
     def exit_code(self) -> int:
-        """SPEC 6: 3 when a check crashed, else 1 when a file failed, else 0."""
+        """README.md's command line: 3 when a check crashed, else 1 when a file failed, else 0."""
         if any(f.internal_error for f in self.files):
             return 3
         return 1 if any(not f.ok for f in self.files) else 0

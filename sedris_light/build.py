@@ -2,10 +2,10 @@
 
 One pass over the tree. Each object's fields are validated by its pydantic ``Fields`` model (types, ranges,
 enumerants, defaults); structure (which components a class may hold, how many), ids, associations and the rules
-of SPEC 3 are checked here. The node models are then constructed from values that are already valid, without a
+of docs/FORMAT.md are checked here. The node models are then constructed from values that are already valid, without a
 second validation (``tests/test_model.py`` checks that re-validating what this builds gives the same model).
 
-Pointers follow SPEC 3's table: a field's mistake at ``…/fields/<field>``, a missing field at ``…/fields``, a
+Pointers follow docs/FORMAT.md's table: a field's mistake at ``…/fields/<field>``, a missing field at ``…/fields``, a
 cardinality or cross-component rule at the object that owns the components, a rule across a light's colours at
 the Point, an association at ``…/associations/<i>``, a duplicate id at the second object.
 """

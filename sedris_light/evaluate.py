@@ -39,8 +39,8 @@ from typing import Callable, Iterable, Iterator
 import numpy as np
 
 from . import numerics
-from .errors import EvaluationError, SampleSyntaxError, SamplesFileError, SedrisLightError  # noqa: F401
-from .lights import Light, Vec3
+from .errors import EvaluationError, SampleSyntaxError, SamplesFileError  # noqa: F401  (raised here)
+from .lights import Light
 
 #: The same class, under the name the CLI catches for both ``--at`` and ``--observer``.
 AngleSyntaxError = SampleSyntaxError

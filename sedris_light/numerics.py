@@ -205,7 +205,7 @@ _range_squared = range_squared
 # ------------------------------------------------------------------------------------------- frame and angles
 
 def frame_components(light: Light, x, y=None, z=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(x, y, z) of SPEC 4 for observer positions: w = P - L on r, u and f, a -0.0 made +0.0.
+    """(x, y, z) of docs/EVALUATION.md for observer positions: w = P - L on r, u and f, a -0.0 made +0.0.
 
     For an omnidirectional light (no lobe) there is no frame: raises :class:`EvaluationError`.
     """
@@ -223,7 +223,7 @@ def _components(light: Light, xs, ys, zs):
     high, low = _frame_of(light)
     lx, ly, lz = light.position
     dx, dy, dz = xs - lx, ys - ly, zs - lz
-    # The sums in this order are the kernel's, so both round alike; "+ 0.0" turns -0.0 into +0.0 (SPEC 4), which
+    # The sums in this order are the kernel's, so both round alike; "+ 0.0" turns -0.0 into +0.0 (docs/EVALUATION.md), which
     # keeps atan2(0, -0.0) = pi away from a sample in the plane.
     fx = dx * high[0] + dy * high[1] + dz * high[2] + 0.0
     fy = dx * high[3] + dy * high[4] + dz * high[5] + 0.0
@@ -237,7 +237,7 @@ def _components(light: Light, xs, ys, zs):
 def plane_angles(light: Light, x, y=None, z=None) -> tuple[np.ndarray, np.ndarray]:
     """Plane angles h = atan2(x, z), v = atan2(y, z) of observer positions, radians in [-pi, pi].
 
-    NaN for an omnidirectional light, which has no frame (SPEC 4: its h and v are null). Raises
+    NaN for an omnidirectional light, which has no frame (docs/EVALUATION.md: its h and v are null). Raises
     :class:`EvaluationError` for an observer at the light's position.
     """
     xs, ys, zs = _as_xyz(x, y, z)
@@ -257,7 +257,7 @@ def plane_angles(light: Light, x, y=None, z=None) -> tuple[np.ndarray, np.ndarra
 #: of |w| off, which moves an angle by a few ulps, except near a pole, where that error is large against x and z:
 #: there h would lose digits (about eps/distance-to-pole rad). Such samples get their components again in
 #: double-double arithmetic, from the frame's rounding errors too, to about one ulp of each component.
-#: (Coordinates must stay below about 1e290 for Dekker's splitting; SPEC 2's are metres.)
+#: (Coordinates must stay below about 1e290 for Dekker's splitting; docs/FORMAT.md's are metres.)
 POLE_ZONE = 0.1
 
 
@@ -322,7 +322,7 @@ def _accurate_components(px, py, pz, lx, ly, lz, frame, high_at, low_at):
 # --------------------------------------------------------------------------------------- angle pairs (h, v)
 
 def check_angle_pairs(h, v) -> np.ndarray:
-    """Validate plane-angle pairs per SPEC 4; return the mask of pairs that lie behind the light's plane.
+    """Validate plane-angle pairs per docs/EVALUATION.md; return the mask of pairs that lie behind the light's plane.
 
     Each angle must be within [-pi, pi] (fl(pi), the double nearest pi, included). Both |h|, |v| < pi/2 is in front;
     both > pi/2 is behind; a pair with an angle of exactly +-fl(pi/2) lies in the plane z = 0 (the limit of a

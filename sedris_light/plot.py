@@ -3,7 +3,7 @@
 Two panels over the plane angles (h, v), in degrees: what an observer sees (the colour times its intensity) and the
 intensity alone with a colour bar; both with the lobe's edge (|h| = a, |v| = b) drawn. The window is square in
 angle and covers the lobe and about as much again around it (all of [-180, 180] degrees for lobes wider than that
-allows). Angle pairs that are no direction (SPEC 4: one angle in front of the light's plane, the other behind it)
+allows). Angle pairs that are no direction (docs/EVALUATION.md: one angle in front of the light's plane, the other behind it)
 are grey.
 
 matplotlib is an optional extra (``sedris-light[plot]``), imported only here and only when a plot is drawn; the

@@ -1,4 +1,4 @@
-"""The JSON Schema of ``validate --format json`` (SPEC 6), kept beside the code that makes the report."""
+"""The JSON Schema of ``validate --format json`` (README.md's command line), kept beside the code that makes the report."""
 from __future__ import annotations
 
 from .issues import CODES

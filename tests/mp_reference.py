@@ -1,9 +1,9 @@
-"""An independent multi-precision evaluation of SPEC 4, for the tests only (mpmath, 50 digits).
+"""An independent multi-precision evaluation of docs/EVALUATION.md, for the tests only (mpmath, 50 digits).
 
 It shares no code with sedris_light.numerics: it takes the binary64 values of a light and of a sample exactly as
-given (an mpf of a double is exact) and evaluates SPEC 4 in real arithmetic, with acos-free, tangent-free textbook
+given (an mpf of a double is exact) and evaluates docs/EVALUATION.md in real arithmetic, with acos-free, tangent-free textbook
 formulas: the frame by exact cross products and square roots, the angles by atan2. Alongside each answer it reports
-how far the sample is from the nearest place where the answer jumps, since SPEC 4's 1e-12 bound does not hold within
+how far the sample is from the nearest place where the answer jumps, since docs/EVALUATION.md's 1e-12 bound does not hold within
 1e-12 rad of one.
 """
 from __future__ import annotations
@@ -90,7 +90,7 @@ def _lobe_rules(light, ah, av):
 
 
 def exact_observer(light, observer) -> Exact:
-    """SPEC 4 for one observer position (x, y, z)."""
+    """docs/EVALUATION.md for one observer position (x, y, z)."""
     with mp.workdps(DIGITS):
         w = [p - q for p, q in zip(_vec(observer), _vec(light.position))]
         distance = mp.sqrt(_dot(w, w))
@@ -119,7 +119,7 @@ def exact_observer(light, observer) -> Exact:
 
 
 def exact_angles(light, h, v) -> Exact:
-    """SPEC 4 for one plane-angle pair given directly (doubles, radians)."""
+    """docs/EVALUATION.md for one plane-angle pair given directly (doubles, radians)."""
     with mp.workdps(DIGITS):
         if not (abs(h) <= math.pi and abs(v) <= math.pi):
             raise NoDirection((h, v))

@@ -6,8 +6,6 @@ issue must carry a line, and the CLI must exit 1 (invalid) or 0 (warnings only) 
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest

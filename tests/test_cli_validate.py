@@ -1,4 +1,4 @@
-"""`sedris-light validate` and `schema`: exit codes, the JSON shape of SPEC 6, the text report."""
+"""`sedris-light validate` and `schema`: exit codes, the JSON shape of README.md's command line, the text report."""
 from __future__ import annotations
 
 import json

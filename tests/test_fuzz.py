@@ -1,4 +1,4 @@
-"""Fuzzing (issue 7): damaged samples through validate, evaluate, convert and import; nothing but the project's
+"""Fuzzing (hostile input): damaged samples through validate, evaluate, convert and import; nothing but the project's
 own error, and the command line never exits 3.
 
 Strategies damage the bundled samples three ways:

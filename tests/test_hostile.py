@@ -1,4 +1,4 @@
-"""Hostile and broken inputs (issue 7): every case of ``tests/hostile/manifest.json`` through ``sedris-light
+"""Hostile and broken inputs (hostile input): every case of ``tests/hostile/manifest.json`` through ``sedris-light
 validate`` in its own process, under a watchdog of time and memory; the size limit; names that try to escape.
 
 The watchdog is a guard against hangs and blow-ups, not a speed test: 30 s and 1 GiB of address space
@@ -280,7 +280,7 @@ def test_the_corpus_stays_small():
 
 
 def test_every_new_hostile_code_is_exercised():
-    # The two codes issue 7 added appear in the corpus (not only in the folder-driven cases).
+    # The two codes for hostile input appear in the corpus (not only in the folder-driven cases).
     codes = {code for case in MANIFEST.values() for code, _ in case["issues"]}
     assert {"character-invalid", "limit-exceeded", "nesting-too-deep", "file-empty"} <= codes
 

@@ -1,4 +1,4 @@
-"""Interrupted and failing writes (issue 7, SPEC 5 and 6): outputs are atomic, and a failure is a clean exit.
+"""Interrupted and failing writes (docs/USD.md and 6): outputs are atomic, and a failure is a clean exit.
 
 Each test runs the real command line in a subprocess and does to it what a pipeline or a user does: Ctrl-C
 (SIGINT) half-way through a large conversion, SIGTERM, kill -9, a missing or read-only folder, a full disk

@@ -1,4 +1,4 @@
-"""SPEC 4 evaluation: the numerical core (sedris_light.numerics), rule by rule, where methods fail, and against an
+"""docs/EVALUATION.md evaluation: the numerical core (sedris_light.numerics), rule by rule, where methods fail, and against an
 independent 50-digit evaluation (tests/mp_reference.py).
 
 Property tests run a bounded number of examples; set SEDRIS_LONG_PROPERTIES=1 for a long run.
@@ -192,7 +192,7 @@ def test_omnidirectional_light_has_no_angles():
         nm.frame_components(light, np.array([[1.0, 2.0, 3.0]]))
 
 
-# ----------------------------------------------------------------------------------------------- SPEC 4 rules
+# ----------------------------------------------------------------------------------------------- docs/EVALUATION.md rules
 
 def test_inside_is_strict_exactly_on_and_one_ulp_either_side_of_an_edge():
     light = make_light(widths=(0.8, 0.4), minimum=0.0, secondary=0.7, use_full=True)
@@ -208,7 +208,7 @@ def test_inside_is_strict_exactly_on_and_one_ulp_either_side_of_an_edge():
 
 def test_observers_one_ulp_of_angle_either_side_of_an_edge_stay_close_to_exact():
     # As positions the edge is decided by a comparison of tangents: it may differ from the exact angle test only
-    # within a few ulps of angle of the edge, which SPEC 4 exempts. Away from that the answer must be exact.
+    # within a few ulps of angle of the edge, which docs/EVALUATION.md exempts. Away from that the answer must be exact.
     light = make_light(widths=(0.8, 0.4), minimum=0.25, secondary=None)   # no jump at the edge: continuous
     for h in (0.4, np.nextafter(0.4, 0), np.nextafter(0.4, 1), 0.4 - 1e-12, 0.4 + 1e-12):
         observer = horizontal_observer(h)
@@ -536,7 +536,7 @@ def unit_vectors(draw):
 def lights(draw):
     direction = draw(unit_vectors())
     vertical = draw(unit_vectors())
-    # SPEC 4's bound holds for vertical axes at least 1e-3 rad from the direction and its opposite.
+    # docs/EVALUATION.md's bound holds for vertical axes at least 1e-3 rad from the direction and its opposite.
     assume(np.linalg.norm(np.cross(direction, vertical)) > math.sin(1e-3))
     geocentric = draw(st.booleans())
     position = tuple(draw(st.lists(st.floats(-6.4e6, 6.4e6) if geocentric else st.floats(-100, 100),

@@ -21,7 +21,7 @@ from sedris_light.evaluation import evaluate_light
 from sedris_light.lights import Flashing, Light, LightColour, Lobe, Moving, Strobing
 
 WHITE, RED = (1.0, 1.0, 1.0), (1.0, 0.0, 0.0)
-#: SPEC accuracy: 1e-12 in intensity, except within 1e-12 rad of a jump in space or 1e-9 s of a switch in time.
+#: The accuracy bound (docs/EVALUATION.md): 1e-12 in intensity, except within 1e-12 rad of a jump in space or 1e-9 s of a switch in time.
 TOLERANCE = 1e-12
 SWITCH_EXEMPTION = 1e-9
 ANGLE_EXEMPTION = 1e-12

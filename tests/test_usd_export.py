@@ -1,4 +1,4 @@
-"""USD export (SPEC 5): stage metadata, hierarchy and names, prim types, attribute values, orientation, ShapingAPI
+"""USD export (docs/USD.md): stage metadata, hierarchy and names, prim types, attribute values, orientation, ShapingAPI
 cone, geocentric origins, suffixes, samples, atomic writes. Every stage written here passes UsdValidation."""
 from __future__ import annotations
 
@@ -290,7 +290,7 @@ def test_authored_orientation_of_a_stage(tmp_path, direction, vertical_axis):
 # -- the ShapingAPI cone --------------------------------------------------------------------------------------------
 
 def _largest_angle_inside(horizontal_width, vertical_width, samples=400_000, seed=1) -> float:
-    """The largest angle from the axis (+z here) among random directions inside the lobe (SPEC 4)."""
+    """The largest angle from the axis (+z here) among random directions inside the lobe (docs/EVALUATION.md)."""
     rng = np.random.default_rng(seed)
     w = rng.normal(size=(samples, 3))
     x, y, z = w[:, 0], w[:, 1], w[:, 2]

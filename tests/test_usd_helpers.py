@@ -27,7 +27,7 @@ GEOCENTRIC = "GEOCENTRIC_3D"
 # -- lights ---------------------------------------------------------------------------------------------------------
 
 def seed_example_1(position=(0.0, 0.0, 0.0), id="L", pointer="/objects/0") -> Light:
-    """SPEC 2's example: primary Colour_Index (1,1,1) at 0.9, secondary inline red, widths 1.04, min 0."""
+    """docs/FORMAT.md's example: primary Colour_Index (1,1,1) at 0.9, secondary inline red, widths 1.04, min 0."""
     return Light(id=id, pointer=pointer, position=position, directional_class="Pyramid_Directional_Light",
                  lobe=Lobe(1.04, 1.04, (1.0, 0.0, 0.0), (0.0, 0.0, 1.0)),
                  use_full_intensity=False, minimum_colour_intensity=0.0, invisible_behind=False,

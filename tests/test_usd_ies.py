@@ -41,7 +41,7 @@ def test_profile_values_are_the_numerical_core_over_the_full_intensity(name):
     profile = ies.ies_profile(parameters, 0.05)
     c, g = np.meshgrid(profile.horizontal_angles, profile.vertical_angles, indexing="ij")
     h, v, z = _angles_to_plane_angles(c, g)
-    front_or_behind = z != 0.0  # angle pairs on the plane z = 0 need the exact +-pi/2 of SPEC 4; leave them out
+    front_or_behind = z != 0.0  # angle pairs on the plane z = 0 need the exact +-pi/2 of docs/EVALUATION.md; leave them out
     expected, _ = numerics.angle_intensity(light, h[front_or_behind], v[front_or_behind])
     np.testing.assert_allclose(profile.candela[front_or_behind] * light.primary.full_intensity, expected,
                                rtol=0, atol=1e-15)
@@ -79,7 +79,7 @@ def test_interpolation_error_is_within_tolerance_away_from_jumps(name, tolerance
     a, b = light.lobe.horizontal_width / 2, light.lobe.vertical_width / 2
 
     def side(cs, gs):
-        # Which colour is seen, and inside or outside the lobe (SPEC 4's strict test): the same colour can be seen
+        # Which colour is seen, and inside or outside the lobe (docs/EVALUATION.md's strict test): the same colour can be seen
         # on both sides of an edge where the intensity jumps (no secondary colour, min > 0).
         hh, vv, zz = _angles_to_plane_angles(cs, gs)
         ok = zz != 0.0

@@ -225,7 +225,7 @@ def test_imported_lights_validate_and_evaluate_the_same(tmp_path, srf):
         # Normalised again on read: equal within an ulp or two.
         assert _close_vectors(imported.lobe.light_direction, original.lobe.light_direction)
         assert _close_vectors(imported.lobe.vertical_axis, original.lobe.vertical_axis)
-        # Evaluation over angle samples is identical; over observer samples, within SPEC 4's accuracy.
+        # Evaluation over angle samples is identical; over observer samples, within docs/EVALUATION.md's accuracy.
         for a, b in zip(numerics.angle_intensity(original, h, v), numerics.angle_intensity(imported, h, v)):
             assert np.array_equal(a, b)
         observers = np.array(original.position) + rng.normal(size=(500, 3)) * 50.0

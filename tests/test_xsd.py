@@ -1,14 +1,14 @@
 """The XSD of the XML encoding (``schemas/transmittal.xsd``) and the samples it must accept.
 
 * The schema loads, and is what ``schemas/make_xsd.py`` writes (it is generated; a stale file fails here).
-* It accepts every ``samples/*.xml`` and the structural variants SPEC 2/3 allow (components in any order, DRM
+* It accepts every ``samples/*.xml`` and the structural variants docs/FORMAT.md/3 allow (components in any order, DRM
   classes that are not modelled, ...).
 * It rejects structurally wrong input: a parametrised table of bad attribute values on one valid document, and
   the whole documents in ``tests/cases/xsd_invalid/`` (each says in a comment why it is wrong).
 * Its range patterns agree with ``float()`` and the bounds (a property test), so the schema and the validator
   read numbers alike.
 * The samples: reproducible from their generator, the same content in JSON and in XML, and clean under
-  SPEC 3 (checked here independently, and by the validator).
+  docs/FORMAT.md (checked here independently, and by the validator).
 
 Run: ``/work/venv/bin/python -m pytest tests/test_xsd.py -q``.
 """
@@ -106,7 +106,7 @@ def _doc(body: str, attrs: str = 'format="sedris-light/1"') -> bytes:
     return f'<?xml version="1.0" encoding="UTF-8"?><Transmittal {attrs}>{body}</Transmittal>'.encode()
 
 
-# Structures SPEC 2/3 allow that the samples do not all show; each must validate.
+# Structures docs/FORMAT.md/3 allow that the samples do not all show; each must validate.
 ACCEPTED_STRUCTURES = {
     "empty transmittal": _doc(""),
     "all root attributes": _doc("", 'format="sedris-light/1" name="n" srf="GEOCENTRIC_3D"'),
@@ -353,7 +353,7 @@ VALUE_CASES = [
     (IC, "colour_mapping", "Lgt_Render_Bhvr_Primary", False),  # the DRM 4.0 name
     # ids and associations
     ("Point", "id", "", False),
-    ("Point", "associations", "G", False),  # SPEC 3 gives associations to Colour_Index only
+    ("Point", "associations", "G", False),  # docs/FORMAT.md gives associations to Colour_Index only
     (CI, "associations", "", False),
     (CI, "associations", "G H", False),
     (CI, "associations", None, False),
@@ -623,7 +623,7 @@ def test_json_and_xml_samples_hold_the_same_tree(stem):
         _assert_same(a, b, f"/objects/{i}")
 
 
-# An independent check of the SPEC 3 rules the samples promise (the validator checks them too, below).
+# An independent check of the docs/FORMAT.md rules the samples promise (the validator checks them too, below).
 
 def _walk(node: dict, parent=None):
     yield node, parent
@@ -695,7 +695,7 @@ def test_runway_is_a_realistic_scene():
     assert {"SE_COLRMOD_CMY", "SE_COLRMOD_HSV"} <= models, "some inline colours are CMY and HSV"
 
 
-# The validator is the authority on SPEC 3; when it is importable, the samples must pass it cleanly (the
+# The validator is the authority on docs/FORMAT.md; when it is importable, the samples must pass it cleanly (the
 # aggregate example with class-not-modelled warnings only).
 
 @pytest.mark.parametrize("path", sorted(SAMPLES.glob("*.json")) + SAMPLE_XML, ids=lambda p: p.name)

@@ -34,7 +34,7 @@ SOURCE_SECONDARY = numerics.SOURCE_SECONDARY
 SOURCE_BLEND = numerics.SOURCE_BLEND
 
 # The pyramid's block sizes (measured there; see behaviours/pyramid.py), and for the same reasons.
-from .pyramid import DEFAULT_CHUNK, NUMPY_CHUNK, PARALLEL_MIN_SAMPLES  # noqa: E402
+from .pyramid import DEFAULT_CHUNK, NUMPY_CHUNK, PARALLEL_MIN_SAMPLES  # noqa: E402,F401  (also the lobes')
 
 HALF_PI = math.pi / 2     # fl(pi/2): what atan2 returns in the plane z = 0
 PI = math.pi              # fl(pi), below pi: every valid half-width is at most this

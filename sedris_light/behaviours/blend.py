@@ -48,7 +48,7 @@ def _weights(light: Light, v):
 
 
 def _rules(light: Light, h, v):
-    """SPEC's blend rules from plane angles h, v (no hiding)."""
+    """the blend rules from plane angles h, v (no hiding)."""
     a = light.lobe.horizontal_width / 2
     b = light.lobe.vertical_width / 2
     primary, secondary = _colours(light)

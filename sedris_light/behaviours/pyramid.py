@@ -13,7 +13,7 @@ How the kernel decides" below. :func:`observer_intensity_numpy` is the same sema
 * :func:`angle_intensity` gives the same for plane-angle pairs (h, v) given directly.
 
 Colour sources are small integer codes: :data:`SOURCE_NONE` (0), :data:`SOURCE_PRIMARY` (1),
-:data:`SOURCE_SECONDARY` (2); :data:`SOURCE_NAMES` maps them to the SPEC 6 names.
+:data:`SOURCE_SECONDARY` (2); :data:`SOURCE_NAMES` maps them to their names.
 
 How the kernel decides (per axis, c = |x| or |y|, half-width a, T = tan(a)), with h = atan2(c, z) in [0, pi]:
 
@@ -27,13 +27,13 @@ How the kernel decides (per axis, c = |x| or |y|, half-width a, T = tan(a)), wit
 
 Since atan2 angles lie in [-pi, pi], "|h| < a" is the whole test at every width; the cases above only say which
 comparison of tangents computes it. The rounding of T*z moves the decision by a few ulps of the angle, far inside
-the 1e-12 rad that SPEC 4 allows around a lobe edge. Inside the lobe the intensity needs max(|h|/a, |v|/b), which
+the 1e-12 rad that docs/EVALUATION.md allows around a lobe edge. Inside the lobe the intensity needs max(|h|/a, |v|/b), which
 needs angles; with use_full_intensity it needs none. For a true pyramid (both half-widths below pi/2) the kernel
 computes only the angle that gives the maximum (one atan instead of two): equal half-widths compare c directly;
 otherwise a cheap arctangent with a proven error bound picks the axis, and only where the two ratios are too close
 to call are both computed.
 
-Accuracy (SPEC 4): the frame is correctly rounded and w = P - L is formed before rotating, so each frame component
+Accuracy (docs/EVALUATION.md): the frame is correctly rounded and w = P - L is formed before rotating, so each frame component
 carries an absolute error of a few ulps of |w|, and each angle a few 1e-16 rad, except near the poles of the angles
 (the u axis, where h = atan2(x, z) has both arguments small, and the r axis for v): there the components are formed
 again in double-double arithmetic (see POLE_ZONE). The intensity inside a lobe has slope (full - min)/a per radian,
@@ -72,8 +72,6 @@ NUMPY_CHUNK = 16384
 #: Below this many samples the serial kernel is used: starting threads costs more than it saves.
 PARALLEL_MIN_SAMPLES = 1 << 18
 
-_HALF_PI = math.pi / 2    # fl(pi/2), the value atan2 returns for a direction in the plane z = 0
-_PI = math.pi             # fl(pi), below pi: so is every valid half-width
 
 # Per-axis decision modes (see the module docstring).
 _EMPTY, _NARROW, _WIDE, _FULL = 0, 1, 2, 3
@@ -125,7 +123,7 @@ def angle_intensity(light: Light, h, v) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _rules_from_angles(light: Light, ah: np.ndarray, av: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """SPEC 4's inside / outside rules from |h| and |v|, literally (no hiding)."""
+    """docs/EVALUATION.md's inside / outside rules from |h| and |v|, literally (no hiding)."""
     lobe = light.lobe
     a = lobe.horizontal_width / 2
     b = lobe.vertical_width / 2
@@ -148,7 +146,7 @@ def _rules_from_angles(light: Light, ah: np.ndarray, av: np.ndarray) -> tuple[np
 
 def observer_intensity_numpy(light: Light, x, y=None, z=None, *, chunk: int = NUMPY_CHUNK
                              ) -> tuple[np.ndarray, np.ndarray]:
-    """SPEC 4 for observer positions, written literally in numpy (atan2 of every sample), chunked.
+    """docs/EVALUATION.md for observer positions, written literally in numpy (atan2 of every sample), chunked.
 
     Same results as :func:`observer_intensity` (within an ulp or two of the angles); the reference it is tested
     against and the "plain numpy" method of the benchmarks.

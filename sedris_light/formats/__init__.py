@@ -1,6 +1,6 @@
 """Adapters for the two encodings of ``sedris-light/1``: a plain module per format behind a small registry.
 
-Each adapter module has ``read(data: bytes) -> RawDocument`` (bytes to the JSON-form tree of SPEC 2, with a way to
+Each adapter module has ``read(data: bytes) -> RawDocument`` (bytes to the JSON-form tree of docs/FORMAT.md, with a way to
 locate a pointer in the source) and ``write(tree) -> bytes`` (the JSON-form tree back to that encoding).
 """
 from __future__ import annotations

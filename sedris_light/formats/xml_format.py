@@ -2,7 +2,7 @@
 
 Safety first: a DOCTYPE or entity declaration is refused (checked explicitly, and the parser is configured never to
 load a DTD, expand an entity or touch the network). Attribute values are converted to typed values by the field
-types that the model declares, with SPEC 2's grammar: booleans ``SE_TRUE``/``SE_FALSE``/``true``/``false``, integers
+types that the model declares, with docs/FORMAT.md's grammar: booleans ``SE_TRUE``/``SE_FALSE``/``true``/``false``, integers
 as decimal digits with an optional sign, reals in the JSON number grammar, vectors and sets space-separated. A value
 outside the grammar is kept as its string, so the model reports it as a type error at its field, the same issue
 (code and pointer) that the JSON encoding gives.
@@ -528,7 +528,7 @@ def _attribute_named(rest: list[str], top_level: bool) -> str | None:
 # ------------------------------------------------------------------------------------------------- write
 
 def write(tree: dict) -> bytes:
-    """The JSON-form tree as XML (SPEC 2); reals in their shortest round-trip form."""
+    """The JSON-form tree as XML (docs/FORMAT.md); reals in their shortest round-trip form."""
     root = etree.Element("Transmittal")
     for key, value in tree.items():
         if key != "objects":

@@ -1,7 +1,7 @@
-"""OpenUSD export and import of light points (SPEC 5).
+"""OpenUSD export and import of light points (docs/USD.md).
 
 - :func:`write_stage` writes groups of lights (one per input transmittal) to a .usda/.usdc stage;
-- :func:`read_stage` reads such a stage back into a transmittal (SPEC 2's JSON form);
+- :func:`read_stage` reads such a stage back into a transmittal (docs/FORMAT.md's JSON form);
 - :func:`write_ies` writes LM-63-2002 profiles of lobes (optional, for renderers).
 
 The hierarchy, the intensity and colour mapping and the geocentric origin are documented in :mod:`.writer`,

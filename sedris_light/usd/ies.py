@@ -8,9 +8,9 @@ Conventions
 - Photometry type C, full sphere: vertical angles gamma 0..180 degrees, gamma = 0 along the light direction f (the
   light's local -Z, where UsdLux lights shine); horizontal angles C 0..360 degrees, C = 0 towards r (local +X, the
   lobe's horizontal axis) and C = 90 towards u (local +Y, the vertical axis). A direction is
-  x = sin(gamma)cos(C), y = sin(gamma)sin(C), z = cos(gamma) in the frame (r, u, f) of SPEC 4, and its plane angles
+  x = sin(gamma)cos(C), y = sin(gamma)sin(C), z = cos(gamma) in the frame (r, u, f) of docs/EVALUATION.md, and its plane angles
   are h = atan2(x, z), v = atan2(y, z).
-- Values: the intensity SPEC 4 gives for that direction (angle samples have no distance, so the extinguishing
+- Values: the intensity docs/EVALUATION.md gives for that direction (angle samples have no distance, so the extinguishing
   range plays no part), whatever colour is seen (IES carries no colour), divided by the primary full intensity (the
   light's ``inputs:intensity``), so that a renderer's intensity x profile is the SEDRIS intensity. With a primary
   full intensity of 0 the values are the intensities themselves. Absolute photometry (lumens -1, multiplier 1).
@@ -167,7 +167,7 @@ class IesProfile:
 
 def _directions(c_degrees: np.ndarray, gamma_degrees: np.ndarray):
     """Frame components (x, y, z) of the directions at (C, gamma); exact zeros on the axis planes, so that samples
-    on z = 0 are in the light's plane (not behind) and edges are decided as SPEC 4 says."""
+    on z = 0 are in the light's plane (not behind) and edges are decided as docs/EVALUATION.md says."""
     c = np.radians(c_degrees)
     g = np.radians(gamma_degrees)
     sin_g = np.where(gamma_degrees == 180.0, 0.0, np.sin(g))

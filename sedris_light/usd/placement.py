@@ -3,7 +3,7 @@
 Pure Python (``math`` only, no ``pxr``), so the fast Sdf writer, the IES writer, the benchmark's bare script and the
 Usd-API reference in the tests share one definition.
 
-Conventions (SPEC 4 and 5):
+Conventions (docs/EVALUATION.md and 5):
 
 - frame: f = LIGHT_DIRECTION normalised; r = normalise(f x VERTICAL_AXIS); u = r x f.
 - orientation: the light's local axes map as +X -> r, +Y -> u, -Z -> f (a UsdLux light shines along its local -Z).
@@ -58,7 +58,7 @@ IDENTITY_QUATERNION: Quat = (1.0, 0.0, 0.0, 0.0)
 def cone_angle_degrees(horizontal_width: float, vertical_width: float) -> float:
     """``inputs:shaping:cone:angle``: the smallest cone about f that holds the lobe, in degrees, within [0, 180].
 
-    With half-widths a, b (SPEC 4: inside iff |h| < a and |v| < b):
+    With half-widths a, b (docs/EVALUATION.md: inside iff |h| < a and |v| < b):
 
     - a width of 0: the lobe is empty (DRM 4.1), so the cone is 0;
     - both a, b < pi/2: the pyramid's corner ray, atan(sqrt(tan^2 a + tan^2 b));
@@ -82,7 +82,7 @@ def cone_angle_degrees(horizontal_width: float, vertical_width: float) -> float:
 def cone_softness(use_full_intensity: bool, minimum_colour_intensity: float, full_intensity: float) -> float:
     """``inputs:shaping:cone:softness``: 1 when the intensity falls off across the lobe, else 0.
 
-    SEDRIS's falloff (SPEC 4) runs linearly from the axis all the way to the lobe's edge, so the nearest ShapingAPI
+    SEDRIS's falloff (docs/EVALUATION.md) runs linearly from the axis all the way to the lobe's edge, so the nearest ShapingAPI
     picture is a cone whose softness spans it entirely (1). A light at full intensity over the whole lobe, or one whose
     intensity does not fall (minimum >= full), has a hard edge (0). The exact falloff is in the ``sedris:`` attributes
     and, when asked for, in an IES profile.

@@ -187,7 +187,7 @@ def author_attributes(prim: Sdf.PrimSpec, attributes: Sequence[Attribute], *, cu
 # ------------------------------------------------------------------------------------------------------- import
 
 def source_from_attributes(get: Callable[[str], Any], position: Sequence[float] | None = None) -> dict[str, Any]:
-    """The light source object (SPEC 2's JSON form: class, id, fields, components) from its prim's attributes.
+    """The light source object (docs/FORMAT.md's JSON form: class, id, fields, components) from its prim's attributes.
 
     ``get(name)`` returns an attribute's value, or None when the prim has none. ``position`` is the source's
     position in the transmittal's SRF (the reader adds its group's origin); by default ``xformOp:translate``.
