@@ -383,7 +383,7 @@ def test_ids_and_names_never_escape_the_stage_root(encoding, tmp_path):
     from pxr import Sdf
     source = HOSTILE / "files" / f"ids-unusual.{encoding}"
     out = tmp_path / "out.usda"
-    run = watched("convert", source, "-o", out, timeout=60, memory=USD_MEMORY)
+    run = watched("convert", source, "-o", out, "--layout", "flat", timeout=60, memory=USD_MEMORY)
     assert run.returncode == 0, run.stderr[-1000:]
     layer, paths = _stage_paths(out)
     lights = [p for p in paths if layer.GetPrimAtPath(p).typeName == "SphereLight"]

@@ -342,7 +342,8 @@ def test_names_that_are_not_utf8_are_checked_and_shown_with_escapes(tmp_path):
     text = cli("validate", folder, missing, env=os.environ | {"PYTHONIOENCODING": "utf-8:strict"})
     lines = text.stdout.decode("utf-8").splitlines()
     assert lines[0].startswith(f"{shown}/b\\xfe.json:1:") and "[json-syntax]" in lines[0]
-    assert lines[1] == f"{shown}/gone\\xfd.json \"\" — error: no such file: {shown}/gone\\xfd.json [file-not-found]"
+    # A whole-file issue has no pointer to show (no empty "").
+    assert lines[1] == f"{shown}/gone\\xfd.json — error: no such file: {shown}/gone\\xfd.json [file-not-found]"
 
 
 def test_a_glob_finds_names_that_are_not_utf8(tmp_path):

@@ -485,8 +485,6 @@ def test_the_writer_keeps_no_python_objects_per_light(tmp_path, layout):
 
 # -- import ---------------------------------------------------------------------------------------------------------
 
-@pytest.mark.xfail(strict=True, reason="the reader still reads the flat layout's specs; reading composed values "
-                                       "through Usd.Stage it reads both (then drop this mark)")
 def test_import_reads_a_compact_stage_as_a_flat_one(tmp_path):
     from sedris_light.usd import read_stage
     lights, _, _ = random_scene(3, 40)

@@ -28,7 +28,23 @@ def test_table_covers_every_spec_attribute():
             "sedris:lrp:displayType", "sedris:lrp:candelaValue", "sedris:lrp:lightDiameter",
             "sedris:lrp:lightExtinguishingRange", "sedris:lrp:randomAreaLight", "sedris:lrp:activeLightValue",
             "sedris:samples:horizontalAngle", "sedris:samples:verticalAngle", "sedris:samples:intensity",
-            "sedris:samples:colourSource"}
+            "sedris:samples:colourSource",
+            # Cone and Blend lights
+            "sedris:cone:hasPlane", "sedris:cone:planeAngularOffset", "sedris:cone:useFullIntensity",
+            "sedris:cone:minimumColourIntensity", "sedris:cone:invisibleBehind",
+            "sedris:blend:upperPlaneAngularOffset", "sedris:blend:lowerPlaneAngularOffset",
+            "sedris:samples:primaryWeight",
+            # time behaviours
+            "sedris:flashing:period", "sedris:flashing:delay", "sedris:flashing:duration", "sedris:strobing:period",
+            "sedris:strobing:delay", "sedris:rotating:period", "sedris:moving:speed", "sedris:moving:delay",
+            "sedris:moving:direction", "sedris:twinkling",
+            # light sources
+            "sedris:source:ambient", "sedris:source:diffuse", "sedris:source:specular",
+            "sedris:source:applyToChildren", "sedris:source:overridePositionalLights",
+            "sedris:source:overrideInfiniteLights", "sedris:source:activeLightValue", "sedris:source:radius",
+            "sedris:source:attenuation", "sedris:spot:horizontalDropOffRate", "sedris:spot:verticalDropOffRate",
+            # the Infinite_Light's exact direction (its prim's -Z is only as exact as a quaternion)
+            "sedris:source:lightDirection"}
     assert names == spec
 
 

@@ -24,7 +24,7 @@ def seed_stage(path: Path, lights=None, groups=None) -> Path:
     if groups is None:
         groups = [LightGroup("t", LSR, lights if lights is not None else
                              [seed_example_1(id="a"), seed_example_2(id="b"), omni_light(id="c")])]
-    write_stage(groups, path, sources=["seed.json"], version="test")
+    write_stage(groups, path, sources=["seed.json"], version="test", layout="flat")
     return path
 
 
@@ -206,7 +206,7 @@ FAULTS = (
     ("sedris:sourceId", _T.String, "x" * 5000, "limit-exceeded"),
     ("sedris:lobe:verticalAxis", _T.Double3Array, Vt.Vec3dArray([(0, 0, 1)]), "field-type"),
     ("sedris:pyramid:invisibleBehind", _T.Token, "yes", "field-type"),
-    ("sedris:class", _T.Token, "Cone_Directional_Light", "class-not-supported"),
+    ("sedris:class", _T.Token, "Volume_Light_Behaviour", "class-unknown"),   # a behaviour, not a light
     ("sedris:lobe:verticalWidth", _T.Float, float("nan"), "field-range"),
 )
 

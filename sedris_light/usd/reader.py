@@ -517,8 +517,8 @@ class Plan:
                 r.problem("class-not-supported", "sedris:class", f"sedris:class is {shown}, which import cannot "
                           "read back yet")
             else:
-                r.problem("class-unknown", "sedris:class", f"sedris:class is {shown}; it must be one of "
-                          f"{', '.join(sorted(_CLASSES) + list(SOURCE_CLASSES))}")
+                r.problem("class-unknown", "sedris:class", f"sedris:class is {shown}, not a light class sedris-light "
+                          "writes (docs/USD.md lists them)")
         ox, oy, oz = group.origin
         x, y, z = r.get("xformOp:translate", "vec3", _ORIGIN)
         position = (ox + x, oy + y, oz + z)
