@@ -13,7 +13,9 @@ Prints ``name: value`` lines, among them (bars in brackets):
 - ``convert_compact_time_ratio`` [<= 0.25], ``convert_compact_memory_ratio`` [<= 0.35]: the compact layout (the
   default) against the same bare script writing the flat layout;
 - ``open_compact_ratio`` [<= 0.5]: ``Usd.Stage.Open`` of the compact stage and a traversal of its lights, against
-  the same for the flat stage.
+  the same for the flat stage;
+- ``convert_bare_compact_time_ratio`` (no bar): a bare Sdf script writing the compact layout from precomputed values,
+  against the same bare flat script: the least any compact writer takes, to set the library's figure against.
 
 The scene is an airfield's: a dozen kinds of light (runway edge, centreline, threshold, PAPI, taxiway, obstruction...),
 each light with its own position and its own direction (no two alike), as real transmittals have them.
@@ -27,15 +29,17 @@ Each side runs in a fresh Python process, so none inherits another's heap:
   value)`` with every value already computed, tuples and floats) and then times the plainest Sdf script that writes
   the same prims, attribute names, types and values as the flat layout: ``Sdf.PrimSpec``,
   ``Sdf.AttributeSpec(...).default = value``, ``layer.Export``;
+- ``bare_compact``: the same plain data split into types and own values before the clock starts, then the compact
+  layout written with the library's one trick (a template light per type copied into place with ``Sdf.CopySpec``);
 - ``open``: times ``Usd.Stage.Open`` of a stage written above and a ``Traverse`` that counts its lights.
 
 Memory is the process's peak RSS (``ru_maxrss``) above its RSS right after its imports, so it counts each side's
 input data, its layer, and the save. The sides run alternately, ``--repeat`` times each (3 by default), and
 each side's best time and smallest peak are kept: the machine is shared, and other load only ever adds (the
-process CPU-time ratio and every run's time are printed too, to show that noise). Before measuring, the flat
-layout and the bare script write the same 300 lights to ``.usda`` and the texts are compared, so the two really
-write the same scene; and every light of the compact stage of those lights composes to the same type, schemas and
-attribute values as in the flat stage.
+process CPU-time ratio and every run's time are printed too, to show that noise). Before measuring, each layout
+and its bare script write the same 300 lights to ``.usda`` and the texts are compared, so they really write the
+same scene; and every light of the compact stage of those lights composes to the same type, schemas and attribute
+values as in the flat stage.
 """
 from __future__ import annotations
 
@@ -56,7 +60,7 @@ LSR = "LOCAL_SPACE_RECTANGULAR_3D"
 GROUP_NAME = "benchmark"
 SOURCES = ["benchmark.json"]
 VERSION = "bench"
-SIDES = ("library", "bare", "compact")
+SIDES = ("library", "bare", "compact", "bare_compact")
 
 
 # -- the scene ------------------------------------------------------------------------------------------------------
@@ -188,7 +192,7 @@ def build_plain(count: int):
     return plain
 
 
-# -- the two writers ------------------------------------------------------------------------------------------------
+# -- the writers ------------------------------------------------------------------------------------------------
 
 def write_library(model, path: Path, layout: str = "flat") -> None:
     from sedris_light.usd import LightGroup, write_stage
@@ -199,8 +203,9 @@ def write_compact(model, path: Path) -> None:
     write_library(model, path, layout="compact")
 
 
-def write_bare(plain, path: Path) -> None:
-    from pxr import Gf, Sdf, Vt
+def _bare_stage(path: Path):
+    """An anonymous layer with the stage metadata, /World and the group prim."""
+    from pxr import Sdf, Vt
     types = Sdf.ValueTypeNames
     layer = Sdf.Layer.CreateAnonymous(path.suffix)
     layer.defaultPrim = "World"
@@ -214,6 +219,14 @@ def write_bare(plain, path: Path) -> None:
     Sdf.AttributeSpec(group, "sedris:transmittal:name", types.String, Sdf.VariabilityVarying, True).default = \
         GROUP_NAME
     Sdf.AttributeSpec(group, "sedris:transmittal:srf", types.Token, Sdf.VariabilityVarying, True).default = LSR
+    return layer
+
+
+def write_bare(plain, path: Path) -> None:
+    from pxr import Gf, Sdf, Vt
+    types = Sdf.ValueTypeNames
+    layer = _bare_stage(path)
+    group = layer.GetPrimAtPath(f"/World/{GROUP_NAME}")
     chunk_count = -(-len(plain) // 1000)
     width = max(4, len(str(chunk_count - 1)))
     chunks = {}
@@ -232,6 +245,77 @@ def write_bare(plain, path: Path) -> None:
                 value = Vt.TokenArray(value)
             Sdf.AttributeSpec(prim, attribute, getattr(types, type_key),
                               Sdf.VariabilityUniform if uniform else Sdf.VariabilityVarying, custom).default = value
+    layer.Export(str(path))
+
+
+OWN = ("xformOp:translate", "xformOp:orient", "sedris:sourceId", "sedris:lobe:lightDirection",
+       "sedris:lobe:verticalAxis")
+
+
+def build_plain_compact(count: int):
+    """The flat plain data split as the compact layout splits it: (types, lights).
+
+    types: per type in order of first use, (name, directional, [shared attribute tuples], light count);
+    lights: per light (chunk index, name, type index, [(attribute, type key, custom, value)] of its own values), with
+    each value already the Gf object the Sdf call takes.
+    """
+    from pxr import Gf
+    types, by_key, numbers, lights = [], {}, {}, []
+    for chunk_index, name, directional, attributes in build_plain(count):
+        shared = tuple(a for a in attributes if a[0] not in OWN)
+        key = (directional, shared)
+        index = by_key.get(key)
+        if index is None:
+            light_class = next(a[4] for a in shared if a[0] == "sedris:class")
+            number = numbers[light_class] = numbers.get(light_class, -1) + 1
+            index = by_key[key] = len(types)
+            types.append([f"{light_class}_{number:04d}", directional, shared, 0])
+        types[index][3] += 1
+        own = [(a, t, custom, Gf.Quatd(*v) if t == "Quatd" else Gf.Vec3d(*v) if t in ("Double3", "Vector3d") else v)
+               for a, t, uniform, custom, v in attributes if a in OWN]
+        lights.append((chunk_index, name, index, own))
+    return types, lights
+
+
+def write_bare_compact(data, path: Path) -> None:
+    """The plainest Sdf script for the compact layout, with the library's one trick (a template light per type,
+    copied into place with Sdf.CopySpec): what any compact writer costs at the least."""
+    from pxr import Sdf, Vt
+    types_data, lights = data
+    types = Sdf.ValueTypeNames
+    layer = _bare_stage(path)
+    group = layer.GetPrimAtPath(f"/World/{GROUP_NAME}")
+    root = Sdf.PrimSpec(layer, "_sedris_types", Sdf.SpecifierClass)
+    scratch = Sdf.Layer.CreateAnonymous(".usda")
+    templates = []
+    for number, (name, directional, shared, light_count) in enumerate(types_data):
+        spec = Sdf.PrimSpec(root, name, Sdf.SpecifierClass, "SphereLight")
+        spec.SetInfo("apiSchemas", Sdf.TokenListOp.Create(
+            prependedItems=["ShapingAPI", "SedrisLightAPI"] if directional else ["SedrisLightAPI"]))
+        for attribute, type_key, uniform, custom, value in shared:
+            Sdf.AttributeSpec(spec, attribute, getattr(types, type_key),
+                              Sdf.VariabilityUniform if uniform else Sdf.VariabilityVarying, custom).default = \
+                Vt.TokenArray(value) if type_key == "TokenArray" else value
+        spec.SetInfo("customData", {"sedris_light": {"typeLightCount": light_count}})
+        template = Sdf.PrimSpec(scratch, f"T{number}", Sdf.SpecifierDef)
+        template.SetInfo("inheritPaths", Sdf.PathListOp.Create(prependedItems=[spec.path]))
+        templates.append((template.path, {}))
+    chunk_count = -(-len(lights) // 1000)
+    width = max(4, len(str(chunk_count - 1)))
+    chunks = {}
+    for chunk_index, name, type_index, own in lights:
+        chunk = chunks.get(chunk_index)
+        if chunk is None:
+            chunk = chunks[chunk_index] = Sdf.PrimSpec(group, f"Lights_{chunk_index:0{width}d}", Sdf.SpecifierDef,
+                                                       "Xform").path
+        template, specs = templates[type_index]
+        for attribute, type_key, custom, value in own:
+            spec = specs.get(attribute)
+            if spec is None:
+                spec = specs[attribute] = Sdf.AttributeSpec(scratch.GetPrimAtPath(template), attribute,
+                                                            getattr(types, type_key), Sdf.VariabilityVarying, custom)
+            spec.default = value
+        Sdf.CopySpec(scratch, template, layer, chunk.AppendChild(name))
     layer.Export(str(path))
 
 
@@ -256,8 +340,9 @@ def worker(side: str, count: int, out: Path) -> dict:
         lights = open_and_traverse(out)
         seconds, cpu_seconds = time.perf_counter() - start, time.process_time() - start_cpu
         return {"seconds": seconds, "cpu_seconds": cpu_seconds, "lights": lights}
-    data = build_plain(count) if side == "bare" else build_model(count)
-    write = {"library": write_library, "bare": write_bare, "compact": write_compact}[side]
+    data = {"bare": build_plain, "bare_compact": build_plain_compact}.get(side, build_model)(count)
+    write = {"library": write_library, "bare": write_bare, "compact": write_compact,
+             "bare_compact": write_bare_compact}[side]
     start, start_cpu = time.perf_counter(), time.process_time()
     write(data, out)
     seconds, cpu_seconds = time.perf_counter() - start, time.process_time() - start_cpu
@@ -284,13 +369,16 @@ def _run_worker(side: str, count: int, out: Path) -> dict:
 def check_same_scene(folder: Path, count: int = 300) -> None:
     """The flat layout and the bare script write the same .usda text, and the compact layout composes to the same
     lights, for a small scene (else the comparisons would be meaningless)."""
-    library, bare, compact = folder / "check_library.usda", folder / "check_bare.usda", folder / "check_compact.usda"
+    library, bare, compact, bare_compact = (folder / f"check_{side}.usda" for side in SIDES)
     model = build_model(count)
     write_library(model, library)
     write_bare(build_plain(count), bare)
     write_compact(model, compact)
+    write_bare_compact(build_plain_compact(count), bare_compact)
     if library.read_text() != bare.read_text():
         raise SystemExit("usd_bench: the library and the bare script do not write the same scene")
+    if compact.read_text() != bare_compact.read_text():
+        raise SystemExit("usd_bench: the library and the bare script do not write the same compact scene")
     if _composed_lights(library) != _composed_lights(compact):
         raise SystemExit("usd_bench: the compact and the flat stage do not compose to the same lights")
 
@@ -316,7 +404,7 @@ def measure(count: int, repeat: int = 3) -> dict[str, float]:
             for side in SIDES:
                 out = folder / f"{side}.usdc"
                 runs[side].append(_run_worker(side, count, out))
-                if side == "bare":
+                if side.startswith("bare"):
                     out.unlink()
         # The stages of the last runs, each opened in a fresh process (nothing of them in the file cache's favour:
         # both were written just now).
@@ -343,6 +431,11 @@ def measure(count: int, repeat: int = 3) -> dict[str, float]:
         "convert_sdf_memory_ratio": round(best("library", "peak_bytes") / best("bare", "peak_bytes"), 3),
         "convert_compact_time_ratio": round(best("compact") / best("bare"), 3),
         "convert_compact_memory_ratio": round(best("compact", "peak_bytes") / best("bare", "peak_bytes"), 3),
+        # The least any writer of the compact layout takes (a bare script from precomputed values), same baseline.
+        "convert_bare_compact_seconds": round(best("bare_compact"), 3),
+        "convert_bare_compact_time_ratio": round(best("bare_compact") / best("bare"), 3),
+        "convert_bare_compact_cpu_time_ratio": round(best("bare_compact", "cpu_seconds") / best("bare", "cpu_seconds"),
+                                                     3),
         "open_flat_seconds": round(best("open_flat"), 3),
         "open_compact_seconds": round(best("open_compact"), 3),
         "open_compact_ratio": round(best("open_compact") / best("open_flat"), 3),

@@ -220,6 +220,18 @@ def test_zero_and_negative_zero_are_different_types(tmp_path):
     assert [math.copysign(1.0, v) for v in values] == [1.0, -1.0, 1.0]
 
 
+# -- the table ------------------------------------------------------------------------------------------------------
+
+def test_the_table_authors_every_schema_attribute_and_only_placement_id_and_lobe_vectors_are_own():
+    from sedris_light.usd import schema
+    from sedris_light.usd.attributes import attribute_names
+    names = attribute_names()
+    assert len(names) == len(set(names))
+    assert {n for n in names if n.startswith("sedris:")} == {a.name for a in schema.LIGHT_ATTRIBUTES}
+    assert OWN_NAMES == {"xformOp:translate", "xformOp:orient", "sedris:sourceId", "sedris:lobe:lightDirection",
+                         "sedris:lobe:verticalAxis"}
+
+
 # -- the structure of a compact stage -------------------------------------------------------------------------------
 
 def _specs(layer: Sdf.Layer, root: str):
