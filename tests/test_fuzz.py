@@ -380,7 +380,7 @@ def _convert_and_read_back(loaded, name: str, folder: Path, suffix: str) -> None
     out = folder / f"out{suffix}"
     try:
         write_stage([LightGroup(loaded.transmittal.name or "fuzz", loaded.transmittal.srf, loaded.lights)], out,
-                    sources=[name], version="fuzz")
+                    sources=[name], version="fuzz", layout="flat")
     except SedrisLightError:
         REACHED["convert-refused"] += 1
         return
