@@ -40,8 +40,6 @@ from .schema import ATTRIBUTE_TYPES, COLOUR_SOURCES, LIGHT_API
 
 SHARED, OWN, TYPICAL = 0, 1, 2
 
-_T = Sdf.ValueTypeNames
-
 
 def _vec3d(value):
     return Gf.Vec3d(value[0], value[1], value[2])
