@@ -101,9 +101,9 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--n", type=int, default=10_000_000)
     parser.add_argument("--repeat", type=int, default=5)
-    parser.add_argument("--quick", action="store_true", help="2M observers, 3 runs each")
+    parser.add_argument("--quick", action="store_true", help="3 runs each (still 10M observers: fewer sit in cache)")
     args = parser.parse_args(argv)
-    n, repeat = (2_000_000, 3) if args.quick else (args.n, args.repeat)
+    n, repeat = (args.n, 3) if args.quick else (args.n, args.repeat)
     print(f"eval_time_samples: {n}")
     for name, value in measure(n, repeat).items():
         print(f"{name}: {value:.4f}")
