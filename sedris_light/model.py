@@ -41,7 +41,7 @@ class Unit:
     symbol: str
 
 
-RAD, SECONDS, METRES, METRES_PER_SECOND = Unit("rad"), Unit("s"), Unit("m"), Unit("m/s")
+RAD, DEGREES, SECONDS, METRES, METRES_PER_SECOND = Unit("rad"), Unit("degrees"), Unit("s"), Unit("m"), Unit("m/s")
 
 Real = Annotated[float, Field(allow_inf_nan=False)]
 NonNegative = Annotated[float, Field(ge=0.0, allow_inf_nan=False)]
@@ -189,7 +189,7 @@ class CMYColourFields(_Fields):
 
 class HSVColourFields(_Fields):
     colour_model: Literal["SE_COLRMOD_HSV"]
-    hue: Annotated[float, Field(ge=0.0, le=360.0, allow_inf_nan=False, description="Degrees; 360 is 0")]
+    hue: Annotated[float, Field(ge=0.0, le=360.0, allow_inf_nan=False, description="Degrees; 360 is 0"), DEGREES]
     saturation: UnitInterval
     value: UnitInterval
 
