@@ -181,3 +181,18 @@ def test_plot_edges_follow_the_rule():
 def dataclass_replace(light, **changes):
     import dataclasses
     return dataclasses.replace(light, **changes)
+
+
+@pytest.mark.parametrize("kind", ["Cone_Directional_Light", "Blend_Directional_Light"])
+def test_ies_profiles_of_cone_and_blend_are_their_rule(kind):
+    from sedris_light.usd import ies
+    loaded = load(SAMPLES / "approach-slope.json")
+    light = next(light for light in loaded.lights if light.directional_class == kind)
+    profile = ies.ies_profile(ies.ProfileParameters.of(light), 0.05)
+    c, g = np.meshgrid(profile.horizontal_angles, profile.vertical_angles, indexing="ij")
+    x, y, z = ies._directions(c, g)
+    front = z > 0.0
+    h, v = np.arctan2(x[front], z[front]), np.arctan2(y[front], z[front])
+    expected, _, _ = rule_for(kind).from_angles(light, h, v)
+    np.testing.assert_allclose(profile.candela[front] * light.primary.full_intensity, expected, rtol=0, atol=1e-12)
+    assert not ies.ProfileParameters.of(light).symmetric or kind == "Cone_Directional_Light" and not light.has_plane
