@@ -620,7 +620,15 @@ def _fast_equals_reference(module, light, observers):
     # planes close together magnify (by 1/a, 1/(U - L)): both are held to the exact reference below.
     differ = fast[1] != slow[1]
     assert differ.sum() <= 1
-    keep = ~differ
+    # Within 1e-12 rad of a jump (exactly on the edge of a lobe a half-turn wide, say) either side is right.
+    exact = EXACT_OBSERVER[kind_of(light)]
+    near_jump = np.zeros(len(differ), bool)
+    for k, observer in enumerate(np.atleast_2d(observers)):
+        try:
+            near_jump[k] = exact(light, observer).jump_distance <= 1e-12
+        except mpl.AtLight:
+            near_jump[k] = True
+    keep = ~differ & ~near_jump
     scales = [light.lobe.horizontal_width / 2, light.lobe.vertical_width / 2]
     if light.directional_class == "Blend_Directional_Light":
         scales.append(light.upper_plane_angular_offset - light.lower_plane_angular_offset)

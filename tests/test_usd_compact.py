@@ -228,8 +228,9 @@ def test_the_table_authors_every_schema_attribute_and_only_placement_id_and_lobe
     names = attribute_names()
     assert len(names) == len(set(names))
     assert {n for n in names if n.startswith("sedris:")} == {a.name for a in schema.LIGHT_ATTRIBUTES}
+    # An Infinite_Light's direction is its lobe vector (it has no Lobe_Data): its own, like the lobes'.
     assert OWN_NAMES == {"xformOp:translate", "xformOp:orient", "sedris:sourceId", "sedris:lobe:lightDirection",
-                         "sedris:lobe:verticalAxis"}
+                         "sedris:lobe:verticalAxis", "sedris:source:lightDirection"}
 
 
 # -- the structure of a compact stage -------------------------------------------------------------------------------
