@@ -39,6 +39,8 @@ _VALIDATORS = {name: _validator(model) for name, model in FIELDS_BY_CLASS.items(
 _RANGE_ERRORS = frozenset(("finite_number", "greater_than_equal", "less_than_equal", "greater_than", "less_than"))
 
 
+# A node is built through BaseModel's own slot descriptors (what object.__setattr__ would look up on every call):
+# no model class defines __new__, so object.__new__ is its constructor (see model.construct).
 _new = object.__new__
 _set_dict = BaseModel.__dict__["__dict__"].__set__
 _set_fields_set = BaseModel.__dict__["__pydantic_fields_set__"].__set__
