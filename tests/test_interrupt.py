@@ -102,7 +102,9 @@ def _scenario(big_input: Path, folder: Path, action: str, moment) -> Outcome:
     target = folder / "scene.usda"
     folder.mkdir()
     target.write_bytes(ORIGINAL)
-    proc = start("convert", big_input, "-o", target)
+    # The flat layout: its export takes long enough to be interrupted in the middle (a compact one can be done
+    # before the signal lands).
+    proc = start("convert", big_input, "-o", target, "--layout", "flat")
     was_writing = False
     if moment == "write":
         wait_for(writing(folder), proc, "temporary file")
