@@ -14,8 +14,8 @@ Blend_Directional_Light (the DRM's approach-slope planes U = 0.027, L = -0.044 r
   50-digit reference in tests/mp_reference_lobes.py over random, near-axis, near-edge, near-plane and geocentric
   samples, leaving out 1e-12 rad about a jump as the accuracy rule does.
 
-:func:`figures` returns the same as a dict for a caller in-process; :func:`command` the child command line
-benchmarks/run.py would run for a quick or a full pass.
+:func:`figures` returns the same as a dict for a caller in-process; benchmarks/run.py runs this script as its
+``lobes`` area.
 """
 from __future__ import annotations
 
@@ -128,12 +128,6 @@ def figures(n: int = 10_000_000, threads: int = 1, repeat: int = 5, accuracy: in
             result[f"eval_{name}_accuracy_samples"] = str(counted)
             result[f"eval_{name}_max_abs_error"] = f"{worst:.3g}"
     return result
-
-
-def command(quick: bool, threads: int) -> list[str]:
-    """The child command line for benchmarks/run.py."""
-    return [sys.executable, os.path.join(HERE, "lobes_bench.py"), "--n", "10000000", "--threads", str(threads),
-            "--repeat", "3" if quick else "7", "--accuracy", "400" if quick else "2000"]
 
 
 def main(argv=None) -> int:

@@ -264,6 +264,16 @@ class DRMObject(BaseModel):
         return None
 
 
+class _Pointed(DRMObject):
+    """An object that remembers where it sits in its file (a JSON pointer), for the rules of the objects around it
+    and for the light records; not part of the file format."""
+    _pointer: str = PrivateAttr("")
+
+    @property
+    def pointer(self) -> str:
+        return self._pointer
+
+
 def _class_literal(name: str):
     return Field(alias="class", json_schema_extra={"const": name})
 
@@ -470,16 +480,10 @@ def angle_between(a, c) -> float:
     return math.atan2(math.sqrt(x * x + y * y + z * z), a0 * c0 + a1 * c1 + a2 * c2)
 
 
-class _DirectionalLight(DRMObject):
+class _DirectionalLight(_Pointed):
     """The DRM's <Directional Light Behaviour>: one lobe, and a reference location (validated, not used)."""
     COMPONENTS: ClassVar[dict] = {"Lobe_Data": ONE, "Location_3D": OPTIONAL}
     components: _components(LobeData, Location3D) = []
-    #: Where the behaviour sits in its file (a JSON pointer), for the rules of its Point.
-    _pointer: str = PrivateAttr("")
-
-    @property
-    def pointer(self) -> str:
-        return self._pointer
 
     @property
     def lobe(self) -> LobeData:
@@ -727,7 +731,7 @@ _SECONDARY_ONLY = ["Secondary_Light_Rendering_Behaviour"]
 
 
 @modelled
-class Point(DRMObject):
+class Point(_Pointed):
     drm_class: ClassVar[str] = "Point"
     COMPONENTS: ClassVar[dict] = {"Location_3D": ONE, "Light_Rendering_Properties": OPTIONAL, "Colour_Index": ANY,
                                   "Inline_Colour": ANY}
@@ -735,8 +739,6 @@ class Point(DRMObject):
     class_: Literal["Point"] = _class_literal("Point")
     fields: NoFields = NoFields()
     components: _components(Location3D, LightRenderingProperties, ColourIndex, InlineColour) = []
-    #: Where the Point sits in its file (a JSON pointer); not part of the file format.
-    _pointer: str = PrivateAttr("")
 
     @classmethod
     def check(cls, report, pointer, fields, children):
@@ -800,10 +802,6 @@ class Point(DRMObject):
             report("bidirectional-recipe", "the DRM's bi-directional recipe (widths π, invisible_behind, a "
                    "secondary colour): the secondary colour can never be seen", pointer)
         return None
-
-    @property
-    def pointer(self) -> str:
-        return self._pointer
 
     @property
     def location(self) -> Location3D:
@@ -871,17 +869,9 @@ class ColourTableGroup(DRMObject):
 _SOURCE_COLOURS = {"Ambient_Colour": ONE, "Diffuse_Colour": ONE, "Specular_Colour": ONE}
 
 
-class _LightSource(DRMObject):
+class _LightSource(_Pointed):
     """The DRM's <Light Source>: a real emitter, with one each of Ambient_, Diffuse_ and Specular_Colour."""
     TOP_LEVEL: ClassVar[bool] = True
-    _pointer: str = PrivateAttr("")
-
-    @property
-    def pointer(self) -> str:
-        return self._pointer
-
-    def colour(self, model: type) -> _ColourData:
-        return self.component(model)
 
 
 @modelled
@@ -912,38 +902,34 @@ def _attenuation(report, pointer, fields) -> bool:
     return True
 
 
+class _BasePositionalLight(_LightSource):
+    """The DRM's <Base Positional Light>: one Location_3D, a radius of influence and an attenuation."""
+
+    @classmethod
+    def check(cls, report, pointer, fields, children):
+        return None if _attenuation(report, pointer, fields) else False
+
+    @property
+    def location(self) -> Location3D:
+        return self.component(Location3D)
+
+
 @modelled
-class PositionalLight(_LightSource):
+class PositionalLight(_BasePositionalLight):
     drm_class: ClassVar[str] = "Positional_Light"
     COMPONENTS: ClassVar[dict] = {"Location_3D": ONE, **_SOURCE_COLOURS}
     class_: Literal["Positional_Light"] = _class_literal("Positional_Light")
     fields: PositionalLightFields
     components: _components(Location3D, AmbientColour, DiffuseColour, SpecularColour) = []
 
-    @classmethod
-    def check(cls, report, pointer, fields, children):
-        return None if _attenuation(report, pointer, fields) else False
-
-    @property
-    def location(self) -> Location3D:
-        return self.component(Location3D)
-
 
 @modelled
-class SpotLight(_LightSource):
+class SpotLight(_BasePositionalLight):
     drm_class: ClassVar[str] = "Spot_Light"
     COMPONENTS: ClassVar[dict] = {"Location_3D": ONE, "Lobe_Data": ONE, **_SOURCE_COLOURS}
     class_: Literal["Spot_Light"] = _class_literal("Spot_Light")
     fields: SpotLightFields
     components: _components(Location3D, LobeData, AmbientColour, DiffuseColour, SpecularColour) = []
-
-    @classmethod
-    def check(cls, report, pointer, fields, children):
-        return None if _attenuation(report, pointer, fields) else False
-
-    @property
-    def location(self) -> Location3D:
-        return self.component(Location3D)
 
     @property
     def lobe(self) -> LobeData:
