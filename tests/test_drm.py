@@ -27,5 +27,5 @@ def test_classification():
     assert model.classify("Cone_Directional_Light") == "modelled"
     assert model.classify("Volume_Light_Behaviour") == "not-supported"
     assert model.classify("Aggregate_Geometry") == "not-modelled"
-    assert model.classify("Conical_Directional_Light") == "unknown"  # not a DRM name (drm-reference.md section 2)
+    assert model.classify("Conical_Directional_Light") == "unknown"  # not a DRM name: the sibling is Cone_Directional_Light
     assert len(drm.drm_class_names()) > 290
