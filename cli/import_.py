@@ -82,7 +82,8 @@ def run_import(options: ImportOptions) -> None:
     from sedris_light.api import check_bytes
     from sedris_light.atomic import check_target
     from sedris_light.errors import InvalidTransmittal
-    from sedris_light.usd.sandbox import import_stage
+    from sedris_light.gc_pause import collector_paused
+    from sedris_light.usd.sandbox import read_stage_sandboxed
 
     if not Path(options.stage).is_file():
         from sedris_light.issues import make_issue
@@ -92,16 +93,20 @@ def run_import(options: ImportOptions) -> None:
     if not to_stdout(options.output):
         check_target(options.output, force=options.force)
     # The stage is read in a child process under memory and CPU limits: a damaged or hostile file is one clean
-    # error, never a crash of this process.
-    data = formats.by_name(options.output_format).write(import_stage(options.stage, **dict(options.limits)))
+    # error, never a crash of this process. What comes back has been through the checker of every input.
+    imported = read_stage_sandboxed(options.stage, **dict(options.limits))
     name = STDOUT_NAME if to_stdout(options.output) else options.output
-    loaded = check_bytes(data, name, options.output_format)
-    show_warnings(name, loaded.issues, options.common)
-    if not loaded.ok:
-        raise InvalidTransmittal(name, loaded.issues)
-    from .common import check_strict
-    check_strict([loaded], options.common)
+    with collector_paused():
+        data = formats.by_name(options.output_format).write(imported.tree)
+        if imported.warning_count:
+            # Checked again only to show the warnings located in the file written (its lines and columns).
+            loaded = check_bytes(data, name, options.output_format)
+            show_warnings(name, loaded.issues, options.common)
+            if not loaded.ok:
+                raise InvalidTransmittal(name, loaded.issues)
+            from .common import check_strict
+            check_strict([loaded], options.common)
     write_data(data, options.output, options.force)
     if not to_stdout(options.output):
-        count = len(loaded.lights)
+        count = imported.light_count
         note(f"wrote {count} {plural(count, 'light')} to {shown(options.output)}", options.common)

@@ -117,6 +117,22 @@ def test_convert_then_import_evaluates_identically(tmp_path, cli, stem, suffix, 
             np.testing.assert_allclose(ea.intensity, eb.intensity, rtol=0, atol=1e-12)
 
 
+def test_import_writes_a_line_per_object_that_reads_back_as_the_stage(tmp_path, cli):
+    import json
+    from sedris_light.usd import read_stage
+    stage, back = tmp_path / "runway.usdc", tmp_path / "back.json"
+    assert cli("convert", SAMPLES / "runway.json", "-o", stage)[0] == 0
+    code, _, err = cli("import", stage, "-o", back)
+    assert code == 0 and err == f"wrote {len(load(SAMPLES / 'runway.json').lights)} lights to {back}\n", err
+    text = back.read_text(encoding="utf-8")
+    tree = json.loads(text)
+    assert tree == read_stage(stage)
+    lines = text.splitlines()
+    assert lines[0] == "{" and lines[-1] == "}" and lines[1] == ' "format": "sedris-light/1",'
+    objects = [line.rstrip(",") for line in lines if line.startswith("  {")]
+    assert [json.loads(line) for line in objects] == tree["objects"]
+
+
 def test_convert_with_samples_grid(tmp_path, cli):
     from pxr import Sdf
     out = tmp_path / "g.usda"

@@ -140,8 +140,26 @@ def _bad_characters(tree: Any) -> list[Issue]:
 
 
 def write(tree: Any) -> bytes:
-    """Pretty JSON, one object per line group; floats in their shortest round-trip form."""
-    return (json.dumps(tree, indent=1, ensure_ascii=False, allow_nan=False) + "\n").encode("utf-8")
+    """JSON a line per object: each member of the top-level object on a line of its own, and each item of a list
+    there (the transmittal's ``objects``) on one line; floats in their shortest round-trip form.
+
+    Why not ``indent``: an indented dump runs through ``json``'s pure-Python encoder, six times slower than its C
+    encoder (5.2 s against 0.8 s for 50,000 lights), and a line per Point reads as well in a diff or a pager.
+    """
+    if not isinstance(tree, dict) or not tree:
+        return (_dumps(tree) + "\n").encode("utf-8")
+    members = []
+    for key, value in tree.items():
+        if isinstance(value, list) and value:
+            shown = "[\n  " + ",\n  ".join(map(_dumps, value)) + "\n ]"
+        else:
+            shown = _dumps(value)
+        members.append(f" {_dumps(key)}: {shown}")
+    return ("{\n" + ",\n".join(members) + "\n}\n").encode("utf-8")
+
+
+def _dumps(value: Any) -> str:
+    return json.dumps(value, ensure_ascii=False, allow_nan=False)
 
 
 # --------------------------------------------------------------------------------------------- positions

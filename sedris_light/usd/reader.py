@@ -129,14 +129,36 @@ class _Issues:
             self.kept.append(make_issue(code, message, where))
 
 
+class InheritedValues(dict):
+    """Composed values that a light takes from weaker specs than its own, shared by the lights that compose the same.
+
+    A default value is the opinion of the strongest spec in the prim's stack that has one (value clips, which would
+    change that, are refused). An attribute that the strongest spec does not mention therefore resolves from the
+    rest of the stack alone: every light that inherits the same class prims gets the same value. So it is composed
+    once per (prim type, rest of the stack) and attribute, and reused: in a compact stage a light then composes only
+    its own few attributes (about 5 of some 30 read); a flat stage, whose lights have no weaker specs, still saves
+    the lookups of the attributes it lacks. Keys: (type name, *weaker specs); values: {attribute: value}.
+    """
+
+
+_UNREAD = object()
+
+
 @dataclass(slots=True)
 class _Reading:
-    """Reads the attributes of one prim, type-checked; every problem goes to ``issues``."""
+    """Reads the attributes of one prim, type-checked; every problem goes to ``issues``.
+
+    ``inherited``: where the values from weaker specs are shared (see :class:`InheritedValues`); None composes
+    every attribute asked for.
+    """
     prim: Usd.Prim
     issues: _Issues
     stage_path: str
+    inherited: InheritedValues | None = None
     prim_path: str = ""
     ok: bool = True
+    _own_names: frozenset[str] | None = None
+    _shared: dict[str, Any] | None = None
 
     def __post_init__(self):
         self.prim_path = self.prim.GetPath().pathString
@@ -147,6 +169,23 @@ class _Reading:
 
     def raw(self, name: str) -> Any:
         """The composed default value of attribute ``name``, or None when it has none (unauthored or blocked)."""
+        if self.inherited is None:
+            return self._composed(name)
+        if self._own_names is None:
+            stack = self.prim.GetPrimStack()
+            # With one spec, what the prim authors is all its own, and USD lists it several times faster than the
+            # spec's attribute map does (8 against 50 us for a flat light's 30 attributes).
+            self._own_names = frozenset(self.prim.GetAuthoredPropertyNames() if len(stack) <= 1
+                                        else stack[0].attributes.keys())
+            self._shared = self.inherited.setdefault((self.prim.GetTypeName(), *stack[1:]), {})
+        if name in self._own_names:
+            return self._composed(name)
+        value = self._shared.get(name, _UNREAD)
+        if value is _UNREAD:
+            value = self._shared[name] = self._composed(name)
+        return value
+
+    def _composed(self, name: str) -> Any:
         attribute = self.prim.GetAttribute(name)
         if not attribute:
             return None
@@ -438,6 +477,7 @@ class Plan:
         self.prims: list[str] = []
         #: For each palette entry: the property of the first light that used it.
         self.palette_sources: list[str] = []
+        self.inherited = InheritedValues()
 
     def header(self) -> dict[str, Any]:
         return {"format": FORMAT, "name": self.name, "srf": self.srf}
@@ -507,7 +547,7 @@ class Plan:
     def _point(self, prim: Usd.Prim, group: _Group, point_id: str, palette: "_Palette") -> dict[str, Any] | None:
         reader = self.reader
         reader._refuse_clips(prim)
-        r = _Reading(prim, reader.issues, reader.path)
+        r = _Reading(prim, reader.issues, reader.path, self.inherited)
         directional_class = r.get("sedris:class", "token", required=True)
         if directional_class in SOURCE_CLASSES:
             return self._source(prim, group, point_id, r)

@@ -41,6 +41,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from ..gc_pause import collector_paused
 from ..issues import Issue, make_issue
 from .errors import UsdImportError, clean_usd_text, shorten, split_diagnostics
 from .reader import DEFAULT_MAX_LIGHTS, SUFFIXES, stage_property
@@ -70,6 +71,8 @@ class ImportedStage:
     light_count: int
     usd_messages: list[str] = field(default_factory=list)
     usd_message_count: int = 0
+    #: How many warnings the checker found in ``tree`` (it has no errors).
+    warning_count: int = 0
 
 
 def import_stage(path: str | os.PathLike, *, max_lights: int = DEFAULT_MAX_LIGHTS,
@@ -341,20 +344,22 @@ def _checked(tree_bytes: bytes, name: str, status: dict[str, Any], child: _Child
     """The tree, once the checker of every input finds no error in it; else its errors, located on the stage."""
     from ..api import check_bytes
     prims, palette_sources = status.get("prims", []), status.get("palette", [])
-    loaded = check_bytes(tree_bytes, name, encoding="json")
-    errors = [i for i in loaded.issues if i.severity == "error"]
-    del loaded
-    try:
-        tree = json.loads(tree_bytes)
-    except ValueError:  # the checker has already said why
-        tree = None
+    with collector_paused():
+        loaded = check_bytes(tree_bytes, name, encoding="json")
+        errors = [i for i in loaded.issues if i.severity == "error"]
+        warning_count = sum(1 for i in loaded.issues if i.severity == "warning")
+        del loaded
+        try:
+            tree = json.loads(tree_bytes)
+        except ValueError:  # the checker has already said why
+            tree = None
     if errors:
         located = [_on_stage(issue, tree, prims, palette_sources) for issue in errors]
         first = located[0]
         raise UsdImportError(f"{name}: {first.pointer or '(stage)'}: {first.message} [{first.code}]"
                              + (f" (and {len(located) - 1} more)" if len(located) > 1 else ""), path=name,
                              pointer=first.pointer, code=first.code, issues=located)
-    return ImportedStage(tree, int(status.get("lights", 0)), child.messages, child.message_count)
+    return ImportedStage(tree, int(status.get("lights", 0)), child.messages, child.message_count, warning_count)
 
 
 def _on_stage(issue: Issue, tree: Any, prims: list[str], palette_sources: list[str]) -> Issue:
@@ -513,9 +518,10 @@ def _read_into(result, request: dict[str, Any]) -> dict[str, Any]:
     write(json.dumps(plan.header())[:-1].encode("utf-8") + b', "objects": [')
     dumps = json.dumps
     count = 0
-    for obj in plan.objects():
-        write((b", " if count else b"") + dumps(obj, allow_nan=False).encode("utf-8"))
-        count += 1
+    with collector_paused():
+        for obj in plan.objects():
+            write((b", " if count else b"") + dumps(obj, allow_nan=False).encode("utf-8"))
+            count += 1
     write(b"]}")
     return {"status": "ok", "prims": plan.prims, "palette": plan.palette_sources, "lights": reader.light_count}
 
