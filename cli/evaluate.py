@@ -106,7 +106,7 @@ def evaluate(input, light_ids, at, observers, samples_file, output_format, outpu
 def run_evaluate(options: EvaluateOptions) -> None:
     from sedris_light.evaluate import SAMPLE_WRITERS, SampleSet, evaluate_set, read_samples
     (loaded,) = read_transmittals([options.input], options.common)
-    lights = select_lights(loaded.lights, options.light_ids, loaded.path)
+    lights = select_lights(loaded, options.light_ids)
     if options.at:
         samples = SampleSet.from_option("--at", options.at)
     elif options.observers:
@@ -123,19 +123,23 @@ def run_evaluate(options: EvaluateOptions) -> None:
     write_pieces(pieces, options.output, options.force)
 
 
-def select_lights(lights, ids, path):
-    """The lights named by ``ids`` (all when none is named), in the order named."""
+def select_lights(loaded, ids):
+    """The lights of ``loaded`` named by ``ids`` (all when none is named), in the order named; only the named ones
+    are resolved."""
     from sedris_light.errors import SedrisLightError
+    from sedris_light.resolve import resolve_lights
+    path = loaded.path
     if not ids:
-        if not lights:
+        if not loaded.lights:
             raise SedrisLightError(f"{path}: no lights (no Point has Light_Rendering_Properties)", path=path)
-        return lights
+        return loaded.lights
     by_id = {}
-    for light in lights:
+    for light in resolve_lights(loaded.transmittal, ids=set(ids)):
         by_id.setdefault(light.source_id, light)
     missing = [i for i in ids if i not in by_id]
     if missing:
-        known = ", ".join(sorted(by_id)[:10])
+        known_ids = sorted({light.source_id for light in loaded.lights})
+        known = ", ".join(known_ids[:10])
         raise SedrisLightError(f"{path}: no light with id {', '.join(map(repr, missing))} (lights: {known}"
-                               f"{', …' if len(by_id) > 10 else ''})", path=path)
+                               f"{', …' if len(known_ids) > 10 else ''})", path=path)
     return [by_id[i] for i in ids]

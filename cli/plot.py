@@ -43,6 +43,6 @@ def plot(input, light_id, output, force, max_bytes, input_format, strict, quiet)
 def run_plot(options: PlotOptions) -> None:
     from sedris_light.plot import plot_lobe
     (loaded,) = read_transmittals([options.input], options.common)
-    (light,) = select_lights(loaded.lights, (options.light_id,), loaded.path)
+    (light,) = select_lights(loaded, (options.light_id,))
     plot_lobe(light, options.output, force=options.force)
     note(f"wrote {shown(options.output)}", options.common)

@@ -312,13 +312,39 @@ def iter_samples_json(results: Results) -> Iterator[str]:
         yield f'{"," if i else ""}\n  {{"id": {json.dumps(light_id)}, "samples": ['
         weights = samples.primary_weight
         for start in range(0, len(samples), ROWS_PER_PIECE):
-            rows = range(start, min(start + ROWS_PER_PIECE, len(samples)))
-            yield ("," if start else "") + "".join(
-                ("\n    " if k == start else ",\n    ") + json.dumps(_sample_record(samples, k, weights),
-                                                                   allow_nan=False)
-                for k in rows)
+            rows = _json_records(samples, start, min(start + ROWS_PER_PIECE, len(samples)), weights)
+            yield ("," if start else "") + "\n    " + ",\n    ".join(rows)
         yield "\n  ]}"
     yield "\n]}\n"
+
+
+def _json_number(value: float) -> str:
+    return "null" if value != value else repr(value)   # NaN (no h, v or weight) is null, as _float_or_none says
+
+
+def _json_records(samples: Samples, start: int, stop: int, weights) -> list[str]:
+    """``json.dumps(_sample_record(samples, k))`` for k in [start, stop), character for character, formatted
+    directly: a million records through ``json.dumps`` of a dict each took 6 s, most of an evaluate's output time.
+    (``json`` writes a float as its ``repr``; a test compares the two on every kind of sample.)"""
+    h, v = samples.h[start:stop].tolist(), samples.v[start:stop].tolist()
+    intensity, codes = samples.intensity[start:stop].tolist(), samples.source[start:stop].tolist()
+    weight = weights[start:stop].tolist()
+    fixed_rgb = {code: json.dumps(None if rgb is None else [float(c) for c in rgb])
+                 for code, rgb in enumerate((None, samples.primary_rgb, samples.secondary_rgb))}
+    names = numerics.SOURCE_NAMES
+    t = "" if samples.t is None else f', "t": {float(samples.t)!r}'
+    records = []
+    for k in range(stop - start):
+        code, level = codes[k], intensity[k]
+        if level != level or level in (math.inf, -math.inf):
+            raise ValueError(f"the intensity of sample {start + k} is not finite: {level!r}")
+        rgb = fixed_rgb.get(code)
+        if rgb is None:
+            rgb = json.dumps([float(c) for c in samples.rgb(start + k)], allow_nan=False)
+        records.append(f'{{"h": {_json_number(h[k])}, "v": {_json_number(v[k])}, "intensity": {level!r}, '
+                       f'"colour": "{names[code]}", "rgb": {rgb}, "visible": {"true" if code else "false"}, '
+                       f'"primary_weight": {_json_number(weight[k])}{t}}}')
+    return records
 
 
 def samples_to_json(results: Results) -> str:

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import colorsys
+from typing import Container
 
 from .lights import Flashing, Light, LightColour, Lobe, Moving, Source, Strobing
 from .model import (AmbientColour, ColourIndex, ColourTableGroup, DiffuseColour, FlashingLightBehaviour,
@@ -117,11 +118,17 @@ def _source_light(source) -> Light:
                  source=record)
 
 
-def resolve_lights(transmittal: Transmittal) -> list[Light]:
-    """Every light in document order: each Point that has Light_Rendering_Properties, and each light source."""
+def resolve_lights(transmittal: Transmittal, ids: Container[str] | None = None) -> list[Light]:
+    """Every light in document order: each Point that has Light_Rendering_Properties, and each light source.
+
+    ``ids``: only the lights whose id (their pointer when they have none, as ``Light.source_id``) is in it; the
+    others are not resolved at all (one light of 50,000 is then found in milliseconds, not seconds).
+    """
     groups = transmittal.colour_table_groups
     lights = []
     for obj in transmittal.objects:
+        if ids is not None and (obj.id if obj.id is not None else obj.pointer) not in ids:
+            continue
         if obj.drm_class == "Point":
             light = _point_light(obj, groups)
             if light is not None:

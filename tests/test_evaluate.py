@@ -5,6 +5,7 @@ import csv
 import io
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -12,6 +13,8 @@ import pytest
 from sedris_light import evaluate as ev
 from sedris_light.errors import EvaluationError, SedrisLightError
 from test_numerics import make_light, seed_example_1, seed_example_2
+
+SAMPLES = Path(__file__).resolve().parents[1] / "samples"
 
 
 # ------------------------------------------------------------------------------------------------ the grammar
@@ -184,3 +187,34 @@ def test_floats_round_trip_exactly():
     value = samples.intensity[0]
     assert json.loads(ev.samples_to_json([("L", samples)]))["lights"][0]["samples"][0]["intensity"] == value
     assert float(list(csv.reader(io.StringIO(ev.samples_to_csv([("L", samples)]))))[1][3]) == value
+
+
+def test_json_records_are_what_json_dumps_writes_of_each_record():
+    """The JSON writer formats records itself (for speed); they must be json.dumps's text of the same record, for
+    every colour (blend included), missing angles (observers at a light's position give none), and timed samples."""
+    from test_cone_blend import approach_slope
+    rng = np.random.default_rng(11)
+    angles = np.column_stack([rng.uniform(-0.3, 0.3, 400), rng.uniform(-0.2, 0.1, 400)])
+    omni = make_light(omni=True, full=0.5, light_id="omni", extinguishing_range=10.0)
+    cases = [ev.evaluate_light(approach_slope(), angles=angles),
+             ev.evaluate_light(seed_example_1(), angles=angles * 4),
+             ev.evaluate_light(omni, positions=rng.normal(size=(50, 3)) * 8),
+             ev.evaluate_light(approach_slope(), angles=angles, t=2.5)]
+    for samples in cases:
+        weights = samples.primary_weight
+        expected = [json.dumps(ev._sample_record(samples, k, weights), allow_nan=False) for k in range(len(samples))]
+        assert ev._json_records(samples, 0, len(samples), weights) == expected
+        assert ev._json_records(samples, 3, 9, weights) == expected[3:9]
+    assert {c for s in cases for c in s.source.tolist()} == {0, 1, 2, 3}
+
+
+@pytest.mark.parametrize("sample", ["runway.json", "light-sources.json", "aggregate-example.json"])
+def test_resolving_named_lights_only_gives_those_lights_as_resolving_all(sample):
+    from sedris_light.api import load
+    from sedris_light.resolve import resolve_lights
+    loaded = load(SAMPLES / sample)
+    everything = loaded.lights
+    assert resolve_lights(loaded.transmittal, ids={light.source_id for light in everything}) == everything
+    some = everything[1::3]
+    assert resolve_lights(loaded.transmittal, ids={light.source_id for light in some}) == some
+    assert resolve_lights(loaded.transmittal, ids=set()) == []
