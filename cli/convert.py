@@ -29,6 +29,7 @@ class ConvertOptions:
     time_span: tuple[float, float] | None = None
     animation: bool = True
     force: bool = False
+    frame: str = "geocentric"
 
 
 def _time_span(ctx, param, value):
@@ -71,10 +72,15 @@ def _samples_spec(ctx, param, value):
               help="Animate the time behaviours (flashing, strobing, rotating, moving) from START to END seconds "
                    "(default: 0 to the largest delay + period of the lights, at most 600 s).")
 @click.option("--no-animation", is_flag=True, help="Write no time samples (the behaviours' attributes still).")
+@click.option("--frame", type=click.Choice(("geocentric", "enu")), default="geocentric", show_default=True,
+              help="Where GEOCENTRIC_3D lights are placed: geocentric: Earth-centred axes, relative to a "
+                   "double-precision origin near them; enu: the east-north-up frame of that origin (WGS 84; the "
+                   "site at the stage's origin, Z up), recorded so that import restores the coordinates exactly. "
+                   "A local input is written in its own frame either way.")
 @force_option
 @input_options
-def convert(inputs, output, samples, ies_tolerance, scale_by_candela, layout, time_span, no_animation, force,
-            max_bytes, input_format, strict, quiet):
+def convert(inputs, output, samples, ies_tolerance, scale_by_candela, layout, time_span, no_animation, frame,
+            force, max_bytes, input_format, strict, quiet):
     """Export the lights of one or many transmittals (or '-' for stdin) as one USD stage.
 
     Every warning of the inputs is printed to stderr first, worded as validate words it.
@@ -85,7 +91,7 @@ def convert(inputs, output, samples, ies_tolerance, scale_by_candela, layout, ti
         raise click.UsageError("--time-span and --no-animation contradict each other")
     options = ConvertOptions(tuple(inputs), output, samples, grid, ies_tolerance, scale_by_candela,
                              common_options(max_bytes, input_format, strict, quiet), layout, time_span,
-                             not no_animation, force)
+                             not no_animation, force, frame)
     need_input_format(options.inputs, options.common)
     run_convert(options)
     return 0
@@ -115,7 +121,8 @@ def run_convert(options: ConvertOptions) -> None:
         arguments = dict(sources=[_source_name(p) for p in options.inputs], version=__version__,
                          samples=_sample_source(options, sample_set), ies_tolerance=options.ies_tolerance,
                          scale_intensity_by_candela=options.scale_by_candela, layout=options.layout,
-                         time_span=options.time_span, animation=options.animation, force=options.force)
+                         time_span=options.time_span, animation=options.animation, force=options.force,
+                         frame=options.frame)
         summary = write_stage(groups, options.output, progress=progress.update, **arguments)
     for text in summary.notes:
         note(f"{options.output}: {text}", options.common)

@@ -11,7 +11,8 @@ What a client sees (``Usd.Stage`` at a time code; time code = seconds x 24):
   one axis between two samples; so does the light, so between samples the interpolated orientation is the exact turn
   (to the quaternions' rounding).
 - ``xformOp:translate`` (moving): the light's position relative to its group, sampled at the span's start, where
-  the motion starts and at the span's end; linear in between, as the motion is.
+  the motion starts and at the span's end; linear in between, as the motion is. In the ENU frame both the motion
+  and the turn's axis are rotated into it with the steady placement.
 - At the default time code (no time given) every attribute reads its steady value: the samples never change an
   attribute's default, as evaluation without a time treats every behaviour as absent.
 
@@ -34,6 +35,7 @@ from pxr import Gf, Sdf
 from ..behaviours import timing
 from ..lights import Flashing, Light, Moving, Strobing
 from .errors import UsdExportError, UsdImportError
+from .frames import LocalFrame
 from .schema import LIGHT_ATTRIBUTES
 
 TIME_CODES_PER_SECOND = 24.0
@@ -240,14 +242,16 @@ Quat = tuple[float, float, float, float]
 
 
 def author_animation(prim_spec: Sdf.PrimSpec, light: Light, span: tuple[float, float], base_intensity: float,
-                     base_translate: Sequence[float], base_orient, *, max_samples: int = MAX_SAMPLES) -> list[str]:
+                     base_translate: Sequence[float], base_orient, *, max_samples: int = MAX_SAMPLES,
+                     frame: LocalFrame | None = None) -> list[str]:
     """Author the time samples that animate ``light`` over ``span`` (seconds) on its light prim ``prim_spec``.
 
     ``base_intensity``, ``base_translate`` and ``base_orient`` are the steady values the writer authored as the
     attributes' defaults (``inputs:intensity``; ``xformOp:translate``, relative to the light's group;
     ``xformOp:orient``, a Gf quaternion or (w, x, y, z)). Defaults are left alone. An attribute the prim does not
     hold yet (a compact layout's class may hold ``inputs:intensity``) is created with the type the writer uses;
-    one it holds keeps its type (quatd or quatf).
+    one it holds keeps its type (quatd or quatf). ``frame``: the local frame (:mod:`sedris_light.usd.frames`) the
+    steady values are in, or None for the transmittal's own axes; the turn's axis and the motion go through it too.
 
     Returns notes (one line each) for a behaviour sampled once a frame because it changes too fast for
     ``max_samples`` samples over the span; raises :class:`UsdExportError` when even that is too many.
@@ -257,9 +261,9 @@ def author_animation(prim_spec: Sdf.PrimSpec, light: Light, span: tuple[float, f
     if light.flashing is not None or light.strobing is not None:
         _author_intensity(prim_spec, light, start, end, float(base_intensity), max_samples, notes)
     if light.rotating_period is not None and light.lobe is not None:
-        _author_orient(prim_spec, light, start, end, base_orient, max_samples, notes)
+        _author_orient(prim_spec, light, start, end, base_orient, max_samples, notes, frame)
     if light.moving is not None and light.moving.speed > 0.0 and light.moving.delay < end:
-        _author_translate(prim_spec, light, start, end, base_translate)
+        _author_translate(prim_spec, light, start, end, base_translate, frame)
     return notes
 
 
@@ -328,11 +332,14 @@ def _as_tuple(q) -> Quat:
     return (float(w), float(x), float(y), float(z))
 
 
-def orientation_at(light: Light, t: float, base_orient) -> Quat:
+def orientation_at(light: Light, t: float, base_orient, frame: LocalFrame | None = None) -> Quat:
     """The orientation quaternion (w, x, y, z) of a rotating light at time t: its steady orientation turned about
-    the vertical axis (in the group's frame) by the rotation angle."""
+    the vertical axis (in the group's frame: rotated into ``frame`` when there is one) by the rotation angle."""
     half = 0.5 * timing.rotation_angle(light.rotating_period, t)
     kx, ky, kz = timing.unit(light.lobe.vertical_axis)
+    if frame is not None:
+        # q_R q_turn(k) q = q_turn(R k) q_R q: the steady orientation is already q_R q.
+        kx, ky, kz = timing.unit(frame.rotate((kx, ky, kz)))
     s = math.sin(half)
     return _multiply((math.cos(half), kx * s, ky * s, kz * s), _as_tuple(base_orient))
 
@@ -346,7 +353,7 @@ def rotation_sample_times(period: float, start: float, end: float) -> list[float
     return [start] + [t for t in inner if start < t < end] + [end]
 
 
-def _author_orient(prim_spec, light, start, end, base_orient, max_samples, notes) -> None:
+def _author_orient(prim_spec, light, start, end, base_orient, max_samples, notes, frame=None) -> None:
     period = light.rotating_period
     count = int(SAMPLES_PER_TURN * (end - start) / period) + 2
     if count <= max_samples:
@@ -364,7 +371,7 @@ def _author_orient(prim_spec, light, start, end, base_orient, max_samples, notes
     path = spec.path
     previous = None
     for t in times:
-        q = orientation_at(light, t, base_orient)
+        q = orientation_at(light, t, base_orient, frame)
         # q and -q are one rotation; keeping neighbours on one side keeps every slerp on the short arc it means.
         if previous is not None and sum(a * b for a, b in zip(q, previous)) < 0.0:
             q = (-q[0], -q[1], -q[2], -q[3])
@@ -383,7 +390,14 @@ def translation_at(light: Light, t: float, base_translate: Sequence[float]) -> t
     return (out[0], out[1], out[2])
 
 
-def _author_translate(prim_spec, light, start, end, base_translate) -> None:
+def translation_in_frame(light: Light, t: float, frame: LocalFrame) -> tuple[float, float, float]:
+    """A moving light's translation at t in ``frame``: its position plus the displacement (a double-double), taken
+    into the frame exactly and rounded once, as its steady translation is."""
+    high, low = timing.displacement(light.moving, t)
+    return frame.to_local(light.position, high, low)
+
+
+def _author_translate(prim_spec, light, start, end, base_translate, frame=None) -> None:
     times = [start]
     if start < light.moving.delay < end:
         times.append(light.moving.delay)
@@ -392,4 +406,5 @@ def _author_translate(prim_spec, light, start, end, base_translate) -> None:
     vec = Gf.Vec3f if spec.typeName == _T.Float3 else Gf.Vec3d
     layer = prim_spec.layer
     for t in times:
-        layer.SetTimeSample(spec.path, time_code(t), vec(*translation_at(light, t, base_translate)))
+        value = translation_at(light, t, base_translate) if frame is None else translation_in_frame(light, t, frame)
+        layer.SetTimeSample(spec.path, time_code(t), vec(*value))

@@ -37,6 +37,7 @@ from ..lights import Light
 from . import placement
 from . import sources as source_prims
 from .errors import UsdExportError
+from .frames import LocalFrame
 from .schema import ATTRIBUTE_TYPES, COLOUR_SOURCES, LIGHT_API
 
 SHARED, OWN, TYPICAL = 0, 1, 2
@@ -101,6 +102,9 @@ class Where:
     ies_asset: str | None = None                 # the asset path of the light's IES profile
     samples: tuple | None = None                 # the checked sample arrays (:func:`sample_arrays`)
     scale_intensity_by_candela: bool = False
+    #: The local frame lights are placed in (:mod:`sedris_light.usd.frames`); None: relative to ``origin``, in the
+    #: transmittal's own axes.
+    frame: LocalFrame | None = None
 
 
 def _intensity(light: Light, where: Where) -> float:
@@ -116,17 +120,29 @@ def intensity_of(light: Light, where: Where) -> float:
 
 
 def _translation(light: Light, where: Where) -> tuple[float, float, float]:
+    if where.frame is not None:
+        return where.frame.to_local(light.position)
     (x, y, z), (ox, oy, oz) = light.position, where.origin
     return (x - ox, y - oy, z - oz)
 
 
 def _orientation(light: Light, where: Where) -> tuple[float, float, float, float]:
+    frame = where.frame
     if light.source is not None:
-        return source_prims.orientation(light)
-    lobe = light.lobe
-    if lobe is None:
-        return placement.IDENTITY_QUATERNION
-    return placement.orientation_quaternion(lobe.light_direction, lobe.vertical_axis)
+        if frame is not None and light.directional_class == source_prims.INFINITE:
+            # Built in the local axes, so that its +Y is the stage's up made orthogonal, as in every stage.
+            direction = frame.rotate(light.source.direction)
+            return placement.orientation_quaternion(direction, source_prims.infinite_vertical_axis(direction))
+        quaternion = source_prims.orientation(light)
+    else:
+        lobe = light.lobe
+        if lobe is None:
+            return placement.IDENTITY_QUATERNION
+        quaternion = placement.orientation_quaternion(lobe.light_direction, lobe.vertical_axis)
+    # A Positional_Light, like an omnidirectional point, keeps the identity in any frame: it has nothing to turn.
+    if frame is None or light.directional_class == source_prims.POSITIONAL:
+        return quaternion
+    return frame.rotate_orientation(quaternion)
 
 
 def _cone_angle(light: Light, where: Where) -> float:

@@ -23,16 +23,18 @@ _HALF_PI = math.pi / 2
 
 
 def orientation_quaternion(light_direction: Sequence[float], vertical_axis: Sequence[float]) -> Quat:
-    """The unit quaternion (w, x, y, z) that turns local -Z onto f and local +Y onto u.
-
-    Shepperd's method (the largest of the four candidate divisors) keeps full precision for every rotation, including
-    those of half a turn; the sign is fixed to w >= 0 so equal frames always give identical quaternions.
-    """
+    """The unit quaternion (w, x, y, z) that turns local -Z onto f and local +Y onto u; the sign is fixed to w >= 0
+    so equal frames always give identical quaternions."""
     r, u, f = fast_frame(light_direction, vertical_axis)
-    # m[i][j]: row i, column j of the rotation whose columns are the images of local X, Y, Z.
-    m00, m01, m02 = r[0], u[0], -f[0]
-    m10, m11, m12 = r[1], u[1], -f[1]
-    m20, m21, m22 = r[2], u[2], -f[2]
+    # The rotation whose columns are the images of local X, Y, Z.
+    return matrix_quaternion(((r[0], u[0], -f[0]), (r[1], u[1], -f[1]), (r[2], u[2], -f[2])))
+
+
+def matrix_quaternion(m: Sequence[Sequence[float]]) -> Quat:
+    """The unit quaternion (w, x, y, z), w >= 0, of the rotation matrix ``m`` (m[i][j]: row i, column j; it maps a
+    column vector v to m v). Shepperd's method (the largest of the four candidate divisors) keeps full precision
+    for every rotation, including those of half a turn."""
+    (m00, m01, m02), (m10, m11, m12), (m20, m21, m22) = m
     trace = m00 + m11 + m22
     if trace > 0.0:
         s = 2.0 * math.sqrt(trace + 1.0)

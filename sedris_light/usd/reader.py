@@ -23,7 +23,8 @@ What comes back, per light (one Point, in stage order):
   an id that an earlier light already has gets ``#2``, ``#3``... appended (the first free one, within the id
   length limit);
 - ``Location_3D`` = the light's translation, plus its group's origin for GEOCENTRIC_3D (added in binary64; the
-  writer picks origins for which this restores every coordinate bit for bit);
+  writer picks origins for which this restores every coordinate bit for bit), or taken out of the group's ENU
+  frame (:mod:`sedris_light.usd.frame_import`);
 - ``Light_Rendering_Properties`` with all six fields; a ``Pyramid_Directional_Light`` (with its ``Lobe_Data`` and
   two ``Reference_Vector``) when ``sedris:class`` says so;
 - colours: a full intensity of exactly 1 comes back as an ``Inline_Colour`` (whose full intensity is 1 by
@@ -51,6 +52,8 @@ from ..issues import Issue, make_issue
 from ..model import DIRECTIONAL, MAX_NAME_LENGTH, usd_field_attributes
 from .animation import behaviour_components
 from .errors import UsdImportError, shorten, usd_reason
+from . import frames
+from .frame_import import group_frame, light_position
 from .schema import ATTRIBUTE_TYPES, SRFS
 from .sources import SOURCE_CLASSES, source_from_attributes
 from .writer import FORMAT, WORLD
@@ -267,6 +270,7 @@ class _Group:
     srf: str
     origin: tuple[float, float, float]
     lights: list[Usd.Prim] = field(default_factory=list)
+    frame: frames.LocalFrame | None = None     # an ENU group's frame (its lights' translations are in it)
 
 
 class StageReader:
@@ -386,7 +390,7 @@ class StageReader:
                                 f"{' or '.join(SRFS)}")
             name = reading.text("sedris:transmittal:name", "string", group_prim.GetName(), "name")
             origin = reading.get("xformOp:translate", "vec3", _ORIGIN)
-            group = _Group(reading.prim_path, name, srf or SRFS[0], origin)
+            group = _Group(reading.prim_path, name, srf or SRFS[0], origin, frame=group_frame(reading, srf))
             for chunk in group_prim.GetChildren():
                 self._refuse_clips(chunk)
                 # Counted by name before any prim object is made: a few kB of stage can compose millions of prims.
@@ -519,11 +523,7 @@ class Plan:
             else:
                 r.problem("class-unknown", "sedris:class", f"sedris:class is {shown}, not a light class sedris-light "
                           "writes (docs/USD.md lists them)")
-        ox, oy, oz = group.origin
-        x, y, z = r.get("xformOp:translate", "vec3", _ORIGIN)
-        position = (ox + x, oy + y, oz + z)
-        if not all(map(math.isfinite, position)):
-            r.problem("field-range", "xformOp:translate", "xformOp:translate plus the group's origin is not finite")
+        position = light_position(r, group.origin, group.frame)
         primary = _Colour(r.get("sedris:primary:colour", "vec3", required=True),
                           r.get("sedris:primary:fullIntensity", "double", required=True))
         secondary = None
@@ -551,11 +551,7 @@ class Plan:
 
     def _source(self, prim: Usd.Prim, group: _Group, source_id: str, r: "_Reading") -> dict[str, Any] | None:
         """A light source, back as its DRM object (its id made unique like a Point's)."""
-        ox, oy, oz = group.origin
-        x, y, z = r.get("xformOp:translate", "vec3", _ORIGIN)
-        position = (ox + x, oy + y, oz + z)
-        if not all(map(math.isfinite, position)):
-            r.problem("field-range", "xformOp:translate", "xformOp:translate plus the group's origin is not finite")
+        position = light_position(r, group.origin, group.frame)
         obj = self._guarded(r, lambda: source_from_attributes(_typed(r), position))
         if not r.ok or obj is None:
             return None

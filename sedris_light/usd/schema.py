@@ -6,7 +6,7 @@ Two single-apply API schemas, both codeless (no compiled library; the plugin is 
 
 - ``SedrisLightAPI`` on every light prim: the exact DRM light (docs/USD.md lists the attributes) and evaluated
   samples; the rows for class fields are derived from the class description (:mod:`sedris_light.model`);
-- ``SedrisTransmittalAPI`` on every group prim: the transmittal's name and SRF.
+- ``SedrisTransmittalAPI`` on every group prim: the transmittal's name and SRF, and the local frame of an ENU stage.
 
 The schema declares no fallback values: every value is authored explicitly on every prim, so a stage reads the same
 with the plugin as without it. The attributes are authored ``custom`` for the same reason (to a reader without the
@@ -36,6 +36,8 @@ LIGHT_CLASSES = ("Pyramid_Directional_Light", "Cone_Directional_Light", "Blend_D
 DISPLAY_TYPES = ("SE_PTLTDISPTYP_RASTER", "SE_PTLTDISPTYP_CALLIGRAPHIC")
 #: Values of ``sedris:transmittal:srf``.
 SRFS = ("LOCAL_SPACE_RECTANGULAR_3D", "GEOCENTRIC_3D")
+#: Values of ``sedris:frame`` (absent: geocentric).
+FRAME_TOKENS = ("geocentric", "ENU")
 
 
 @dataclass(frozen=True, slots=True)
@@ -120,6 +122,9 @@ LIGHT_ATTRIBUTES: tuple[AttributeDef, ...] = (
                  "unit_vector, normalised as read."),
     AttributeDef("sedris:twinkling", "bool", "Twinkling_Light_Behaviour: present (random in the DRM; evaluated and "
                  "animated as steady)."),
+    AttributeDef("sedris:frame:geocentricLocation", "double3", "ENU: the light's exact geocentric location, only where "
+                 "its xformOp:translate does not give it back exactly (far from the frame's origin); import reads it "
+                 "while the translate is still the one written with it."),
     AttributeDef("sedris:samples:horizontalAngle", "double[]", "Evaluated samples: plane angle h, radians (NaN where "
                  "the evaluation gives none: an omnidirectional light's observer samples)."),
     AttributeDef("sedris:samples:verticalAngle", "double[]", "Evaluated samples: plane angle v, radians (NaN where "
@@ -134,7 +139,20 @@ LIGHT_ATTRIBUTES: tuple[AttributeDef, ...] = (
 TRANSMITTAL_ATTRIBUTES: tuple[AttributeDef, ...] = (
     AttributeDef("sedris:transmittal:name", "string", "The transmittal's name."),
     AttributeDef("sedris:transmittal:srf", "token", "The transmittal's spatial reference frame. For GEOCENTRIC_3D "
-                 "the group's xformOp:translate is the double-precision origin its lights are relative to.", SRFS),
+                 "in the default frame the group's xformOp:translate is the double-precision origin its lights are "
+                 "relative to.", SRFS),
+    AttributeDef("sedris:frame", "token", "The frame a GEOCENTRIC_3D group's lights are placed in: ENU (the local "
+                 "east-north-up frame of sedris:frame:origin; the group has no transform) or, when absent, "
+                 "geocentric.", FRAME_TOKENS),
+    AttributeDef("sedris:frame:origin", "double3", "ENU: the frame's origin, geocentric (ECEF) metres."),
+    AttributeDef("sedris:frame:rotation", "matrix3d", "ENU: the rotation R whose rows are the east, north and up "
+                 "axes in ECEF; a light's xformOp:translate t is R (p - origin), so p = origin + R^-1 t."),
+    AttributeDef("sedris:frame:latitude", "double", "ENU: the origin's geodetic latitude on WGS 84, degrees "
+                 "(informative: import reads the origin and the rotation)."),
+    AttributeDef("sedris:frame:longitude", "double", "ENU: the origin's geodetic longitude on WGS 84, degrees "
+                 "(informative)."),
+    AttributeDef("sedris:frame:height", "double", "ENU: the origin's height above the WGS 84 ellipsoid, metres "
+                 "(informative)."),
 )
 
 ATTRIBUTE_TYPES: dict[str, str] = {a.name: a.type_name for a in LIGHT_ATTRIBUTES + TRANSMITTAL_ATTRIBUTES}

@@ -27,6 +27,11 @@ What a light authors, and which of it is shared, is :mod:`sedris_light.usd.attri
   ``sedris_light = {format, sources, version, srf}``.
 - A GEOCENTRIC_3D group carries ``xformOp:translate`` (double3), the origin of :func:`placement.geocentric_origin`;
   its lights' translations are relative to it. A LOCAL_SPACE_RECTANGULAR_3D group has no transform op.
+- The ``enu`` frame (:mod:`sedris_light.usd.frames`): a GEOCENTRIC_3D group has no transform op either; its lights'
+  translations and orientations are in the east-north-up frame of that same origin, which the group records in
+  ``sedris:frame`` ("ENU"), ``sedris:frame:origin``, ``sedris:frame:rotation`` and, for people, the origin's
+  latitude, longitude and height. A light whose translation does not give its position back exactly also records
+  ``sedris:frame:geocentricLocation``. A local input is written as in the default frame, with a note.
 - Compact types: lights whose shared part (the prim type, the schemas and every shared value, bit for bit) is equal
   share one type; types are named ``<sedris:class>_<nnnn>``, numbered per class in the order lights first need them,
   so the same input gives the same stage byte for byte. A type's ``customData["sedris_light"]["typeLightCount"]`` is
@@ -48,7 +53,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Iterable, Mapping, Sequence, Union
 
-from pxr import Sdf, Tf, Vt
+from pxr import Gf, Sdf, Tf, Vt
 
 from .. import atomic
 from ..errors import OutputError
@@ -58,6 +63,8 @@ from .animation import animation_span, author_animation, layer_time_metadata
 from .attributes import (LightAttributes, Where, author, identical, in_table_order, intensity_of, light_attributes,
                          sample_arrays)
 from .errors import UsdExportError, usd_reason
+from .frames import (ENU_TOKEN, FRAME, FRAME_HEIGHT, FRAME_LATITUDE, FRAME_LONGITUDE, FRAME_ORIGIN, FRAME_ROTATION,
+                     FRAMES, GEOCENTRIC_LOCATION, LocalFrame, enu_frame)
 from .naming import LIGHTS_PER_CHUNK, TYPES_ROOT, UniqueNames, chunk_name, type_name
 from .schema import SRFS, TRANSMITTAL_API
 
@@ -114,6 +121,8 @@ class StageSummary:
     notes: tuple[str, ...] = ()
     #: The animated span (seconds), or None when the stage is not animated.
     time_span: tuple[float, float] | None = None
+    #: The frame asked for (one of :data:`~sedris_light.usd.frames.FRAMES`).
+    frame: str = FRAMES[0]
 
 
 GroupLike = Union[LightGroup, tuple[str, str, Sequence[Light]]]
@@ -124,7 +133,8 @@ def write_stage(groups: Iterable[GroupLike], target: str | os.PathLike, *, sourc
                 ies_folder: str | os.PathLike | None = None,
                 scale_intensity_by_candela: bool = False, layout: str = LAYOUTS[0],
                 progress: Progress | None = None, force: bool = False,
-                time_span: tuple[float, float] | None = None, animation: bool = True) -> StageSummary:
+                time_span: tuple[float, float] | None = None, animation: bool = True,
+                frame: str = FRAMES[0]) -> StageSummary:
     """Write the lights of ``groups`` (one per input transmittal) to the stage ``target`` (.usda or .usdc).
 
     ``groups``: :class:`LightGroup` objects or ``(name, srf, lights)`` tuples, all of one SRF.
@@ -142,6 +152,8 @@ def write_stage(groups: Iterable[GroupLike], target: str | os.PathLike, *, sourc
     ``time_span``: (start, end) seconds of the animation of the lights' time behaviours (default: from 0 to the
     largest delay + period, at most 600 s); ``animation``: False writes no time samples
     (:mod:`sedris_light.usd.animation` says what a client sees).
+    ``frame``: ``"geocentric"`` (GEOCENTRIC_3D lights relative to their group's origin, in Earth-centred axes) or
+    ``"enu"`` (in the east-north-up frame of that origin; a local input is written as it is, with a note).
 
     The write is atomic: the stage goes to a temporary file beside ``target``, renamed into place at the end. Raises
     :class:`~sedris_light.errors.OutputError` for a bad target (other suffix, a folder, a missing folder) and
@@ -149,6 +161,8 @@ def write_stage(groups: Iterable[GroupLike], target: str | os.PathLike, *, sourc
     """
     if layout not in LAYOUTS:
         raise ValueError(f"unknown layout {layout!r}; expected one of {', '.join(LAYOUTS)}")
+    if frame not in FRAMES:
+        raise ValueError(f"unknown frame {frame!r}; expected one of {', '.join(FRAMES)}")
     target_path = Path(target)
     suffix = target_path.suffix.lower()
     if suffix not in SUFFIXES:
@@ -179,7 +193,7 @@ def write_stage(groups: Iterable[GroupLike], target: str | os.PathLike, *, sourc
         written = author_layer(layer, group_list, srf=srf, sources=sources, version=version,
                                samples=_samples_lookup(samples), ies_assets=ies_assets,
                                scale_intensity_by_candela=scale_intensity_by_candela, layout=layout,
-                               progress=progress, time_span=time_span, animation=animation)
+                               progress=progress, time_span=time_span, animation=animation, frame=frame)
         if progress is not None:
             progress("saving", 0, 1)
         atomic.write_with(target_path, lambda tmp: _export(layer, tmp, target_path), force=force,
@@ -188,7 +202,8 @@ def write_stage(groups: Iterable[GroupLike], target: str | os.PathLike, *, sourc
             progress("saving", 1, 1)
     return StageSummary(target=target_path, light_count=sum(len(g.lights) for g in group_list),
                         group_paths=tuple(written.group_paths), ies_files=ies_files, layout=layout,
-                        type_count=written.type_count, notes=tuple(written.notes), time_span=written.time_span)
+                        type_count=written.type_count, notes=tuple(written.notes), time_span=written.time_span,
+                        frame=frame)
 
 
 @dataclass(frozen=True, slots=True)
@@ -206,11 +221,12 @@ def author_layer(layer: Sdf.Layer, groups: Sequence[LightGroup], *, srf: str | N
                  ies_assets: Mapping[tuple[int, int], str] | None = None,
                  scale_intensity_by_candela: bool = False, layout: str = LAYOUTS[0],
                  progress: Progress | None = None, time_span: tuple[float, float] | None = None,
-                 animation: bool = True) -> AuthoredLayer:
+                 animation: bool = True, frame: str = FRAMES[0]) -> AuthoredLayer:
     """Author the whole stage into ``layer`` (which must be empty and have no stage open on it).
 
     ``ies_assets`` maps (group index, light index) to the asset path of the light's IES profile.
     """
+    enu = frame == "enu"
     layer.defaultPrim = WORLD
     # upAxis and metersPerUnit are pseudo-root metadata fields, authored as UsdGeom.SetStageUpAxis would.
     layer.pseudoRoot.SetInfo("upAxis", "Z")
@@ -218,12 +234,17 @@ def author_layer(layer: Sdf.Layer, groups: Sequence[LightGroup], *, srf: str | N
     layer_data = {"format": FORMAT, "sources": Vt.StringArray([str(s) for s in sources]), "version": str(version)}
     if srf is not None:
         layer_data["srf"] = srf
+    if enu and srf == GEOCENTRIC:
+        layer_data["frame"] = ENU_TOKEN
     layer.customLayerData = {"sedris_light": layer_data}
 
     span = animation_span((light for g in groups for light in g.lights), time_span) if animation else None
     if span is not None:
         layer_time_metadata(layer, span)
     notes: list[str] = []
+    if enu and srf is not None and srf != GEOCENTRIC:
+        notes.append(f"the input is {srf}, a local frame already: its lights are written in it as they are (the "
+                     "enu frame places GEOCENTRIC_3D lights)")
     world = Sdf.PrimSpec(layer, WORLD, Sdf.SpecifierDef, "Xform")
     placer = _CompactLayout(layer) if layout == "compact" else _FlatLayout()
     counter = _Counter(sum(len(g.lights) for g in groups), progress)
@@ -231,10 +252,11 @@ def author_layer(layer: Sdf.Layer, groups: Sequence[LightGroup], *, srf: str | N
     paths = []
     for group_index, group in enumerate(groups):
         origin = group_origin(group)
-        group_spec = _author_group(world, group_names.claim(group.name), group, origin)
+        local = enu_frame(origin) if enu and group.srf == GEOCENTRIC else None
+        group_spec = _author_group(world, group_names.claim(group.name), group, origin, local)
         paths.append(str(group_spec.path))
         _author_lights(group_spec, group_index, group, origin, samples, ies_assets or {},
-                       scale_intensity_by_candela, placer, counter, span, notes)
+                       scale_intensity_by_candela, placer, counter, span, notes, local)
     placer.finish()
     return AuthoredLayer(paths, placer.type_count, notes, span)
 
@@ -248,13 +270,23 @@ _TRANSLATE = "xformOp:translate"
 _TRANSLATE_ONLY = Vt.TokenArray([_TRANSLATE])
 
 
-def _author_group(world: Sdf.PrimSpec, name: str, group: LightGroup,
-                  origin: tuple[float, float, float]) -> Sdf.PrimSpec:
+def _author_group(world: Sdf.PrimSpec, name: str, group: LightGroup, origin: tuple[float, float, float],
+                  local: LocalFrame | None = None) -> Sdf.PrimSpec:
     spec = Sdf.PrimSpec(world, name, Sdf.SpecifierDef, "Xform")
     spec.SetInfo("apiSchemas", Sdf.TokenListOp.Create(prependedItems=[TRANSMITTAL_API]))
     Sdf.AttributeSpec(spec, "sedris:transmittal:name", _T.String, _VARYING, True).default = group.name
     Sdf.AttributeSpec(spec, "sedris:transmittal:srf", _T.Token, _VARYING, True).default = group.srf
-    if group.srf == GEOCENTRIC:
+    if local is not None:
+        # No transform: the site is the stage's origin. The frame is recorded exactly, for import.
+        latitude, longitude, height = local.site()
+        for attribute, type_name, value in (
+                (FRAME, _T.Token, ENU_TOKEN),
+                (FRAME_ORIGIN, _T.Double3, Gf.Vec3d(*local.origin)),
+                (FRAME_ROTATION, _T.Matrix3d, Gf.Matrix3d(*(v for row in local.rotation for v in row))),
+                (FRAME_LATITUDE, _T.Double, latitude), (FRAME_LONGITUDE, _T.Double, longitude),
+                (FRAME_HEIGHT, _T.Double, height)):
+            Sdf.AttributeSpec(spec, attribute, type_name, _VARYING, True).default = value
+    elif group.srf == GEOCENTRIC:
         Sdf.AttributeSpec(spec, _TRANSLATE, _T.Double3, _VARYING, False).default = origin
         Sdf.AttributeSpec(spec, "xformOpOrder", _T.TokenArray, _UNIFORM, False).default = _TRANSLATE_ONLY
     return spec
@@ -288,11 +320,12 @@ def _author_lights(group_spec: Sdf.PrimSpec, group_index: int, group: LightGroup
                    samples: Callable[[int, int, Light], LightSamples | None] | None,
                    ies_assets: Mapping[tuple[int, int], str], scale_intensity_by_candela: bool,
                    placer: "_FlatLayout | _CompactLayout", counter: _Counter,
-                   span: tuple[float, float] | None = None, notes: list[str] | None = None) -> None:
+                   span: tuple[float, float] | None = None, notes: list[str] | None = None,
+                   local: LocalFrame | None = None) -> None:
     lights = group.lights
     names = UniqueNames()
     chunk_count = -(-len(lights) // LIGHTS_PER_CHUNK)
-    plain = Where(origin, None, None, scale_intensity_by_candela)  # the usual case: one object for every light
+    plain = Where(origin, None, None, scale_intensity_by_candela, local)  # the usual case: one for every light
     place = placer.light
     for chunk_index in range(chunk_count):
         chunk = Sdf.PrimSpec(group_spec, chunk_name(chunk_index, chunk_count), Sdf.SpecifierDef, "Xform")
@@ -306,16 +339,29 @@ def _author_lights(group_spec: Sdf.PrimSpec, group_index: int, group: LightGroup
             if asset is not None or light_samples is not None:
                 where = Where(origin, asset,
                               sample_arrays(light_samples, light) if light_samples is not None else None,
-                              scale_intensity_by_candela)
+                              scale_intensity_by_candela, local)
             attributes = light_attributes(light, where)
             path = place(chunk, names.claim(light.source_id), light, attributes)
+            if local is not None:
+                _keep_exact_location(group_spec.layer, path, light, local, attributes)
             if span is not None and light.has_time_behaviour:
                 # Time samples go on the light's own prim, whichever layout (a compact class holds defaults only).
                 own = dict((a.name, v) for a, v in attributes.own)
                 notes += author_animation(group_spec.layer.GetPrimAtPath(path), light, span,
                                           _authored_intensity(light, where), own["xformOp:translate"],
-                                          own["xformOp:orient"])
+                                          own["xformOp:orient"], frame=local)
         counter.add(stop - start)
+
+
+def _keep_exact_location(layer: Sdf.Layer, path: Sdf.Path, light: Light, local: LocalFrame,
+                         attributes: LightAttributes) -> None:
+    """Record the light's geocentric position on its prim when its translation does not give it back exactly (the
+    check is the reader's own function). Authored on the light itself in both layouts: it is a light's own value,
+    and rare, so it must not make a compact type of its own."""
+    translate = next(value for attribute, value in attributes.own if attribute.name == _TRANSLATE)
+    if not local.restores(light.position, translate):
+        spec = Sdf.AttributeSpec(layer.GetPrimAtPath(path), GEOCENTRIC_LOCATION, _T.Double3, _VARYING, True)
+        spec.default = Gf.Vec3d(*light.position)
 
 
 def _authored_intensity(light: Light, where: Where) -> float:

@@ -1,0 +1,84 @@
+"""Import's side of the ENU frame: a group's recorded frame, checked, and a light's position taken back out of it.
+
+Kept apart from :mod:`sedris_light.usd.reader`, which calls :func:`group_frame` for each group and
+:func:`light_position` for each light; ``reading`` is the reader's type-checking view of one prim (``get``, ``raw``,
+``problem``), so that every malformed value is an issue located at its property like any other.
+"""
+from __future__ import annotations
+
+import json
+import math
+from typing import Any, Sequence
+
+from pxr import Gf
+
+from . import frames
+from .errors import shorten
+
+_ORIGIN = (0.0, 0.0, 0.0)
+_MATRICES = {Gf.Matrix2d: "a 2x2 matrix", Gf.Matrix2f: "a 2x2 matrix of floats",
+             Gf.Matrix3f: "a 3x3 matrix of floats", Gf.Matrix4d: "a 4x4 matrix", Gf.Matrix4f: "a 4x4 matrix of floats"}
+
+
+def group_frame(reading: Any, srf: str | None) -> frames.LocalFrame | None:
+    """The local frame a group's lights are placed in (``sedris:frame`` = ENU), or None for the default frame."""
+    token = reading.get(frames.FRAME, "token")
+    if token is None or token == "geocentric":
+        return None
+    if token != frames.ENU_TOKEN:
+        reading.problem("field-enum", frames.FRAME, f"{frames.FRAME} is {shorten(json.dumps(token), 60)}; it must "
+                        f"be {' or '.join(frames.FRAME_TOKENS)}")
+        return None
+    if srf is not None and srf != frames.GEOCENTRIC_SRF:
+        reading.problem("srf-invalid", frames.FRAME, f"{frames.FRAME} is ENU but sedris:transmittal:srf is {srf}; "
+                        f"the ENU frame holds {frames.GEOCENTRIC_SRF} lights only")
+        return None
+    if reading.raw("xformOp:translate") is not None:
+        # Its lights' translations are in the frame: an offset of the group would be read as nothing, silently.
+        reading.problem("object-invalid", "xformOp:translate", "an ENU group has no xformOp:translate: "
+                        f"{frames.FRAME_ORIGIN} and {frames.FRAME_ROTATION} place its lights")
+    origin = reading.get(frames.FRAME_ORIGIN, "vec3", required=True)
+    rotation = reading.raw(frames.FRAME_ROTATION)
+    if rotation is None:
+        reading.problem("field-missing", frames.FRAME_ROTATION, f"{frames.FRAME_ROTATION} has no value")
+        return None
+    if type(rotation) is not Gf.Matrix3d:
+        shown = _MATRICES.get(type(rotation)) or _description(rotation)
+        reading.problem("field-type", frames.FRAME_ROTATION, f"{frames.FRAME_ROTATION} is {shown}, not a matrix3d")
+        return None
+    if origin is None:
+        return None
+    try:
+        return frames.LocalFrame(origin, [tuple(rotation.GetRow(i)) for i in range(3)])
+    except ValueError as exc:
+        reading.problem("field-range", frames.FRAME_ROTATION, f"{frames.FRAME_ROTATION}: {exc}")
+        return None
+
+
+def light_position(reading: Any, origin: Sequence[float],
+                   frame: frames.LocalFrame | None) -> tuple[float, float, float]:
+    """A light's position in its transmittal's SRF: its translation plus its group's ``origin`` or, in an ENU
+    group, its translation taken back out of the ``frame``. There the exact location the writer kept wins while
+    the translation is still the one it was written with (a light moved since is where it was moved to)."""
+    x, y, z = reading.get("xformOp:translate", "vec3", _ORIGIN)
+    if frame is None:
+        ox, oy, oz = origin
+        position = (ox + x, oy + y, oz + z)
+    else:
+        position = frame.to_geocentric((x, y, z))
+        exact = reading.get(frames.GEOCENTRIC_LOCATION, "vec3")
+        if exact is not None and frame.to_local(exact) == (x, y, z):
+            position = exact
+    if not all(map(math.isfinite, position)):
+        where = "plus the group's origin" if frame is None else "taken out of the group's ENU frame"
+        reading.problem("field-range", "xformOp:translate", f"xformOp:translate {where} is not finite")
+    return position
+
+
+def _description(value: Any) -> str:
+    kind = type(value)
+    if kind is str:
+        return f"the text {shorten(json.dumps(value), 40)}"
+    if kind in (int, float, bool):
+        return f"the {kind.__name__} {shorten(repr(value), 40)}"
+    return f"a value of type {shorten(kind.__name__, 40)}"
