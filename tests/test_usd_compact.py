@@ -227,7 +227,10 @@ def test_the_table_authors_every_schema_attribute_and_only_placement_id_and_lobe
     from sedris_light.usd.attributes import attribute_names
     names = attribute_names()
     assert len(names) == len(set(names))
-    assert {n for n in names if n.startswith("sedris:")} == {a.name for a in schema.LIGHT_ATTRIBUTES}
+    # The writer adds the ENU frame's exact location to the rare light that needs it, outside the table: a light's
+    # own value that must not make a compact type of its own.
+    assert {n for n in names if n.startswith("sedris:")} == \
+        {a.name for a in schema.LIGHT_ATTRIBUTES} - {"sedris:frame:geocentricLocation"}
     # An Infinite_Light's direction is its lobe vector (it has no Lobe_Data): its own, like the lobes'.
     assert OWN_NAMES == {"xformOp:translate", "xformOp:orient", "sedris:sourceId", "sedris:lobe:lightDirection",
                          "sedris:lobe:verticalAxis", "sedris:source:lightDirection"}

@@ -44,7 +44,9 @@ def test_table_covers_every_spec_attribute():
             "sedris:source:overrideInfiniteLights", "sedris:source:activeLightValue", "sedris:source:radius",
             "sedris:source:attenuation", "sedris:spot:horizontalDropOffRate", "sedris:spot:verticalDropOffRate",
             # the Infinite_Light's exact direction (its prim's -Z is only as exact as a quaternion)
-            "sedris:source:lightDirection"}
+            "sedris:source:lightDirection",
+            # an ENU stage's exact location of a light that its translation does not give back
+            "sedris:frame:geocentricLocation"}
     assert names == spec
 
 

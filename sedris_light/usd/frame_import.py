@@ -27,7 +27,7 @@ def group_frame(reading: Any, srf: str | None) -> frames.LocalFrame | None:
         return None
     if token != frames.ENU_TOKEN:
         reading.problem("field-enum", frames.FRAME, f"{frames.FRAME} is {shorten(json.dumps(token), 60)}; it must "
-                        f"be {' or '.join(frames.FRAME_TOKENS)}")
+                        "be ENU, or geocentric (what its absence means)")
         return None
     if srf is not None and srf != frames.GEOCENTRIC_SRF:
         reading.problem("srf-invalid", frames.FRAME, f"{frames.FRAME} is ENU but sedris:transmittal:srf is {srf}; "

@@ -14,9 +14,10 @@ matrix (R is orthogonal only to rounding, so its transpose would add an error of
 Both directions are evaluated exactly, in integers, and rounded once per component: t is the binary64 nearest
 R (p - o), and the position read back is the binary64 nearest o + R^-1 t. The one error is t's rounding, at most
 half an ulp of each component, which R^-1 carries into the position; it rounds back to p exactly while it stays
-below half an ulp of each of p's coordinates, as it does for lights within hundreds of km of the origin. The writer
-checks every light with :meth:`LocalFrame.restores` (the reader's own function) and records the exact position of
-any light it fails for.
+below half an ulp of each of p's coordinates. For lights on the ground within tens of km of the origin it does,
+anywhere on the Earth; it may not far from the origin, or where one of a light's ECEF coordinates is smaller than
+its offset from the origin (near a pole, for a light kilometres above the site). The writer checks every light with
+:meth:`LocalFrame.restores` (the reader's own function) and records the exact position of any light it fails for.
 """
 from __future__ import annotations
 
