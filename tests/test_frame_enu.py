@@ -517,6 +517,7 @@ def test_random_scenes_anywhere_come_back_bit_for_bit(tmp_path, latitude, longit
 
 # -- the exact location of a light its translation cannot restore ----------------------------------------------------
 
+@functools.lru_cache(maxsize=None)
 def _far_scene() -> LightGroup:
     """Lights over 3,000 km, a few of them where the translation's rounding, carried back, exceeds half an ulp of
     their position (found by exact rational arithmetic, inside the box whose corners fix the group's origin)."""
@@ -747,6 +748,47 @@ def test_a_malformed_exact_location_is_refused(tmp_path):
         read_stage(tmp_path / "bad.usda")
     assert caught.value.pointer == f"{prim_path}.{frames.GEOCENTRIC_LOCATION}"
     assert caught.value.code == "field-type"
+
+
+_VALUES = st.one_of(
+    st.tuples(st.just(T.Double3), st.tuples(*[st.floats(allow_nan=True, allow_infinity=True)] * 3)
+              .map(lambda v: Gf.Vec3d(*v))),
+    st.tuples(st.just(T.Double3), st.tuples(*[st.sampled_from([1e308, -1e308, 5e-324, 0.0, -0.0, 6.4e6])] * 3)
+              .map(lambda v: Gf.Vec3d(*v))),
+    st.tuples(st.just(T.Matrix3d), st.lists(st.one_of(st.floats(-2.0, 2.0), st.sampled_from(
+        [1e308, 5e-324, math.nan, 0.0, 1.0])), min_size=9, max_size=9).map(lambda v: Gf.Matrix3d(*v))),
+    st.tuples(st.just(T.Matrix3d), st.tuples(st.floats(-1.0, 1.0), st.floats(-1.0, 1.0)).map(
+        lambda ll: Gf.Matrix3d(*[c for row in frames.enu_rotation(*ll) for c in row]))),
+    st.tuples(st.just(T.Matrix4d), st.just(Gf.Matrix4d(1.0))),
+    st.tuples(st.just(T.Float3), st.just(Gf.Vec3f(1.0, 2.0, 3.0))),
+    st.tuples(st.just(T.Token), st.sampled_from(["ENU", "geocentric", "enu", "", "ECEF"])),
+    st.tuples(st.just(T.Double), st.floats(allow_nan=True)),
+    st.tuples(st.just(T.Quatd), st.just(Gf.Quatd(1.0))),
+)
+_DAMAGED = st.sampled_from(["sedris:frame", "sedris:frame:origin", "sedris:frame:rotation", "xformOp:translate",
+                            "light:xformOp:translate", "light:" + frames.GEOCENTRIC_LOCATION])
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.lists(st.tuples(_DAMAGED, _VALUES), min_size=1, max_size=4))
+def test_any_damage_to_the_frame_is_refused_cleanly_or_read_finite(tmp_path, damage):
+    path = tmp_path / "far.usda"
+    if not path.exists():  # one stage for every example (tmp_path is the test's, not the example's)
+        write(tmp_path, [_far_scene()], "far.usda", frame="enu", layout="flat")
+    layer = Sdf.Layer.OpenAsAnonymous(str(path))
+    group = layer.GetPrimAtPath("/World").nameChildren[0]
+    lights = [layer.GetPrimAtPath(p) for p in _light_paths(layer)]
+    for k, (name, (type_name, value)) in enumerate(damage):
+        prim = lights[k % len(lights)] if name.startswith("light:") else group
+        _set(name.removeprefix("light:"), type_name, value)(prim)
+    damaged = tmp_path / "damaged.usda"
+    layer.Export(str(damaged))
+    try:
+        tree = read_stage(damaged)
+    except UsdImportError as error:
+        assert error.pointer and "Traceback" not in str(error)
+        return
+    assert all(math.isfinite(c) for location in light_locations(tree) for c in location)
 
 
 # -- the command line -----------------------------------------------------------------------------------------------
