@@ -8,6 +8,8 @@ equal, and the edited values must show.
 """
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 from pxr import Sdf, Usd
 
@@ -15,6 +17,8 @@ from sedris_light.usd import read_stage, reader
 from sedris_light.usd.writer import write_stage
 
 from test_usd_helpers import LSR, varied_lights
+
+RUNWAY = Path(__file__).resolve().parents[1] / "samples" / "runway.json"
 
 
 def _compact_stage(tmp_path, count=12, layout="compact"):
@@ -87,3 +91,24 @@ def test_a_light_with_another_class_or_type_than_its_neighbours(tmp_path, monkey
     lights[1].typeName = "DistantLight"
     layer.Save()
     assert read_stage(path) == _read_composing_everything(path, monkeypatch)
+
+
+def test_a_bad_shared_value_is_an_issue_of_every_light_that_inherits_it(tmp_path):
+    """A shared piece is kept only when it reads clean, so each light reports the bad value it inherits."""
+    from sedris_light.api import load
+    from sedris_light.usd import UsdImportError
+    path = tmp_path / "runway.usda"
+    write_stage([("runway", LSR, load(RUNWAY).lights)], path, sources=["runway.json"], version="test")
+    layer = Sdf.Layer.FindOrOpen(str(path))
+    lights = _lights(layer)
+    kind = lights[0].inheritPathList.GetAddedOrExplicitItems()[0]
+    heirs = [s for s in lights if kind in s.inheritPathList.GetAddedOrExplicitItems()]
+    assert len(heirs) > 10
+    layer.GetPrimAtPath(kind).attributes["sedris:lrp:candelaValue"].default = float("nan")
+    layer.GetPrimAtPath(kind).attributes["sedris:primary:fullIntensity"].default = float("inf")
+    layer.Save()
+    with pytest.raises(UsdImportError) as caught:
+        read_stage(path)
+    where = sorted(i.pointer for i in caught.value.issues)
+    assert where == sorted([f"{s.path}.sedris:lrp:candelaValue" for s in heirs]
+                           + [f"{s.path}.sedris:primary:fullIntensity" for s in heirs])

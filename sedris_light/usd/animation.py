@@ -123,7 +123,11 @@ def behaviour_components(get: Callable[[str], object], location: Sequence[float]
     """The time behaviours as DRM objects in the transmittal's JSON form, to append to the Light_Rendering_Properties'
     components on import. The Moving_Light_Behaviour's Reference_Vector gets the Location_3D ``location`` (the
     light's: the DRM requires one, and it is not exported)."""
-    values = behaviours_from_attributes(get)
+    return components_of_behaviours(behaviours_from_attributes(get), location)
+
+
+def components_of_behaviours(values: dict, location: Sequence[float]) -> list[dict]:
+    """:func:`behaviour_components` from what :func:`behaviours_from_attributes` gave (new dicts on every call)."""
     out: list[dict] = []
     if "flashing" in values:
         f = values["flashing"]

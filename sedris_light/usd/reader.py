@@ -50,7 +50,7 @@ from pxr import Gf, Pcp, Sdf, Tf, Usd
 
 from ..issues import Issue, make_issue
 from ..model import DIRECTIONAL, MAX_NAME_LENGTH, usd_field_attributes
-from .animation import behaviour_components
+from .animation import TIME_ATTRIBUTES, behaviours_from_attributes, components_of_behaviours
 from .errors import UsdImportError, shorten, usd_reason
 from . import frames
 from .frame_import import group_frame, light_position
@@ -175,17 +175,40 @@ class _Reading:
         if self.inherited is None:
             return self._composed(name)
         if self._own_names is None:
-            stack = self.prim.GetPrimStack()
-            # With one spec, what the prim authors is all its own, and USD lists it several times faster than the
-            # spec's attribute map does (8 against 50 us for a flat light's 30 attributes).
-            self._own_names = frozenset(self.prim.GetAuthoredPropertyNames() if len(stack) <= 1
-                                        else stack[0].attributes.keys())
-            self._shared = self.inherited.setdefault((self.prim.GetTypeName(), *stack[1:]), {})
+            self._find_own_names()
         if name in self._own_names:
             return self._composed(name)
         value = self._shared.get(name, _UNREAD)
         if value is _UNREAD:
             value = self._shared[name] = self._composed(name)
+        return value
+
+    def _find_own_names(self) -> None:
+        stack = self.prim.GetPrimStack()
+        # With one spec, what the prim authors is all its own, and USD lists it several times faster than the
+        # spec's attribute map does (8 against 50 us for a flat light's 30 attributes).
+        self._own_names = frozenset(self.prim.GetAuthoredPropertyNames() if len(stack) <= 1
+                                    else stack[0].attributes.keys())
+        self._shared = self.inherited.setdefault((self.prim.GetTypeName(), *stack[1:]), {})
+
+    def shared(self, key: tuple, names: frozenset[str], compute: Callable[[], Any]) -> Any:
+        """``compute()``, which reads only the attributes ``names``, computed once for the lights that compose all
+        of them from the same weaker specs (none of ``names`` is the light's own): the same inputs give the same
+        result. Only a clean result is kept; a light whose values have a problem computes (and reports) its own.
+        The result is shared between lights: callers must not change it."""
+        if self.inherited is None:
+            return compute()
+        if self._own_names is None:
+            self._find_own_names()
+        if not self._own_names.isdisjoint(names):
+            return compute()
+        value = self._shared.get(key, _UNREAD)
+        if value is _UNREAD:
+            ok, self.ok = self.ok, True
+            value = compute()
+            if self.ok:
+                self._shared[key] = value
+            self.ok = ok and self.ok
         return value
 
     def _composed(self, name: str) -> Any:
@@ -564,23 +587,17 @@ class Plan:
                 r.problem("class-unknown", "sedris:class", f"sedris:class is {shown}, not a light class sedris-light "
                           "writes (docs/USD.md lists them)")
         position = light_position(r, group.origin, group.frame)
-        primary = _Colour(r.get("sedris:primary:colour", "vec3", required=True),
-                          r.get("sedris:primary:fullIntensity", "double", required=True))
-        secondary = None
-        if prim.HasAttribute("sedris:secondary:colour") or prim.HasAttribute("sedris:secondary:fullIntensity"):
-            rgb = r.raw("sedris:secondary:colour")
-            intensity = r.raw("sedris:secondary:fullIntensity")
-            if rgb is not None or intensity is not None:  # both unset (a schema's declaration only): none
-                secondary = _Colour(r.get("sedris:secondary:colour", "vec3", required=True),
-                                    r.get("sedris:secondary:fullIntensity", "double", required=True))
-        lrp = {name: r.get(name, kind, fallback) for name, kind, fallback in _LRP_FIELDS}
+        primary, secondary = r.shared(("colours",), _COLOUR_ATTRIBUTES, lambda: _colours(r))
+        lrp = r.shared(("lrp",), _LRP_ATTRIBUTES,
+                       lambda: {name: r.get(name, kind, fallback) for name, kind, fallback in _LRP_FIELDS})
         directional = {name: r.get(name, kind, required=True) for name, kind in _CLASSES.get(directional_class, ())}
-        behaviours = self._guarded(r, lambda: behaviour_components(_typed(r), position))
+        behaviours = r.shared(("behaviours",), _TIME_ATTRIBUTES,
+                              lambda: self._guarded(r, lambda: behaviours_from_attributes(_typed(r))))
         if not r.ok:
             return None
         lrp_object = _lrp(lrp, directional_class, directional)
         if behaviours:
-            lrp_object.setdefault("components", []).extend(behaviours)
+            lrp_object.setdefault("components", []).extend(components_of_behaviours(behaviours, position))
         components = [{"class": "Location_3D", "fields": {"coordinates": list(position)}},
                       lrp_object,
                       palette.colour(primary, PRIMARY, f"{r.prim_path}.sedris:primary:colour")]
@@ -608,6 +625,26 @@ class Plan:
         except (TypeError, ValueError) as exc:
             r.problem("field-type", "", f"a value of this prim is malformed ({shorten(str(exc), 120)})")
         return None
+
+
+def _colours(r: "_Reading") -> tuple[_Colour, _Colour | None]:
+    """The primary colour and the secondary (None when the light has none)."""
+    primary = _Colour(r.get("sedris:primary:colour", "vec3", required=True),
+                      r.get("sedris:primary:fullIntensity", "double", required=True))
+    secondary = None
+    rgb = r.raw("sedris:secondary:colour")
+    intensity = r.raw("sedris:secondary:fullIntensity")
+    if rgb is not None or intensity is not None:  # both without a value (a schema's declaration only): none
+        secondary = _Colour(r.get("sedris:secondary:colour", "vec3", required=True),
+                            r.get("sedris:secondary:fullIntensity", "double", required=True))
+    return primary, secondary
+
+
+#: What each shared piece of a light reads (:meth:`_Reading.shared`).
+_COLOUR_ATTRIBUTES = frozenset(("sedris:primary:colour", "sedris:primary:fullIntensity", "sedris:secondary:colour",
+                                "sedris:secondary:fullIntensity"))
+_LRP_ATTRIBUTES = frozenset(name for name, _, _ in _LRP_FIELDS)
+_TIME_ATTRIBUTES = frozenset(a.name for a in TIME_ATTRIBUTES)
 
 
 def _typed(r: "_Reading") -> Callable[[str], Any]:
