@@ -18,10 +18,10 @@ come back goes through :func:`sedris_light.api.check_bytes`, the checker of ever
 on the stage (prim path and attribute) before anything is returned: what import writes validates.
 
 What the limits allow, measured on a flat stage (every value on every light; 100,000 lights, 2 busy cores): the
-child uses about 8 kB of memory and 0.25 ms of CPU a light (880 MB resident and 22-26 s in all), its address
-space about 1 GiB more (USD's libraries and threads), so the default limits hold some 380,000 lights, above the
-default cap of 200,000; a compact stage (lights
-inheriting shared values) takes less of both. The checker then needs about 14 kB a light in the calling process.
+child uses about 8 kB of memory a light (880 MB resident), its address space about 1 GiB more (USD's libraries and
+threads), so the default limits hold some 380,000 lights, above the default cap of 200,000; it reads a flat light
+in about 0.2 ms of CPU, a compact one (inheriting shared values, composed once per class) in about 0.14 ms. The
+checker then needs about 14 kB a light in the calling process.
 """
 from __future__ import annotations
 
