@@ -822,3 +822,33 @@ def test_import_of_a_malformed_frame_exits_1_with_one_line(tmp_path, cli):
     code, _, err = cli("import", path, "-o", tmp_path / "back.json")
     assert code == 1 and "Traceback" not in err
     assert "sedris:frame:rotation" in err and "not a rotation" in err
+
+
+def test_several_inputs_share_one_frame_and_keep_their_places(tmp_path):
+    """Two harbours 3 km apart in one stage: one frame at the centre of all their lights, recorded on both groups;
+    in the stage each light sits where the frame puts its geocentric position (so the sites keep their offset),
+    and import gives back both transmittals' locations bit for bit."""
+    harbour = scene("geocentric-harbour.json")
+    shift = (1500.0, -2500.0, 900.0)
+    moved = [dataclasses.replace(light, position=tuple(p + d for p, d in zip(light.position, shift)))
+             for light in harbour.lights]
+    groups = [harbour, LightGroup("harbour-east", GEOCENTRIC, moved)]
+    path = write(tmp_path, groups, "two.usda", frame="enu")
+    stage = Usd.Stage.Open(str(path))
+    group_paths = [f"/World/{name}" for name in (stage.GetPrimAtPath("/World").GetChildrenNames())]
+    recorded = {group_frame(stage, p) for p in group_paths}
+    assert len(group_paths) == 2 and len(recorded) == 1
+    ((origin, rows),) = recorded
+    every = [light.position for group in groups for light in group.lights]
+    assert origin == placement.geocentric_origin(every)
+    frame = frames.LocalFrame(origin, rows)
+    positions = [world_axes(prim)[0] for prim in _light_prims(stage)]
+    assert sorted(positions) == sorted(frame.to_local(p) for p in every)
+    assert max(math.dist(p, (0.0, 0.0, 0.0)) for p in positions) < 5000.0
+    back = [read for read in _read_groups(path)]
+    assert [light_locations(t) for t in back] == [[list(light.position) for light in g.lights] for g in groups]
+
+
+def _read_groups(path):
+    from sedris_light.usd import read_stage_groups
+    return read_stage_groups(path)

@@ -28,7 +28,9 @@ What a light authors, and which of it is shared, is :mod:`sedris_light.usd.attri
 - A GEOCENTRIC_3D group carries ``xformOp:translate`` (double3), the origin of :func:`placement.geocentric_origin`;
   its lights' translations are relative to it. A LOCAL_SPACE_RECTANGULAR_3D group has no transform op.
 - The ``enu`` frame (:mod:`sedris_light.usd.frames`): a GEOCENTRIC_3D group has no transform op either; its lights'
-  translations and orientations are in the east-north-up frame of that same origin, which the group records in
+  translations and orientations are in the east-north-up frame of one origin for the whole stage (the
+  :func:`placement.geocentric_origin` of all its lights, so several inputs keep their relative places), which every
+  group records in
   ``sedris:frame`` ("ENU"), ``sedris:frame:origin``, ``sedris:frame:rotation`` and, for people, the origin's
   latitude, longitude and height. A light whose translation does not give its position back exactly also records
   ``sedris:frame:geocentricLocation``. A local input is written as in the default frame, with a note.
@@ -250,9 +252,14 @@ def author_layer(layer: Sdf.Layer, groups: Sequence[LightGroup], *, srf: str | N
     counter = _Counter(sum(len(g.lights) for g in groups), progress)
     group_names = UniqueNames()
     paths = []
+    # One frame for the whole stage, at the centre of all its lights: sites from several inputs keep their places
+    # relative to each other (a frame per group would put every site at the stage's origin).
+    stage_frame = None
+    if enu and srf == GEOCENTRIC:
+        stage_frame = enu_frame(placement.geocentric_origin(light.position for g in groups for light in g.lights))
     for group_index, group in enumerate(groups):
         origin = group_origin(group)
-        local = enu_frame(origin) if enu and group.srf == GEOCENTRIC else None
+        local = stage_frame if group.srf == GEOCENTRIC else None
         group_spec = _author_group(world, group_names.claim(group.name), group, origin, local)
         paths.append(str(group_spec.path))
         _author_lights(group_spec, group_index, group, origin, samples, ies_assets or {},
