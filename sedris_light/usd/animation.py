@@ -36,6 +36,7 @@ from ..behaviours import timing
 from ..lights import Flashing, Light, Moving, Strobing
 from .errors import UsdExportError, UsdImportError
 from .frames import LocalFrame
+from .placement import quaternion_product
 from .schema import LIGHT_ATTRIBUTES
 
 TIME_CODES_PER_SECOND = 24.0
@@ -319,15 +320,6 @@ def _author_intensity(prim_spec, light, start, end, on_value, max_samples, notes
         layer.SetTimeSample(path, time_code(t), values[on])
 
 
-def _multiply(a: Quat, b: Quat) -> Quat:
-    aw, ax, ay, az = a
-    bw, bx, by, bz = b
-    return (aw * bw - ax * bx - ay * by - az * bz,
-            aw * bx + ax * bw + ay * bz - az * by,
-            aw * by - ax * bz + ay * bw + az * bx,
-            aw * bz + ax * by - ay * bx + az * bw)
-
-
 def _as_tuple(q) -> Quat:
     if hasattr(q, "GetReal"):
         i = q.GetImaginary()
@@ -345,7 +337,7 @@ def orientation_at(light: Light, t: float, base_orient, frame: LocalFrame | None
         # q_R q_turn(k) q = q_turn(R k) q_R q: the steady orientation is already q_R q.
         kx, ky, kz = timing.unit(frame.rotate((kx, ky, kz)))
     s = math.sin(half)
-    return _multiply((math.cos(half), kx * s, ky * s, kz * s), _as_tuple(base_orient))
+    return quaternion_product((math.cos(half), kx * s, ky * s, kz * s), _as_tuple(base_orient))
 
 
 def rotation_sample_times(period: float, start: float, end: float) -> list[float]:

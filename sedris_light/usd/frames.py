@@ -24,7 +24,7 @@ from __future__ import annotations
 import math
 from typing import Sequence
 
-from .placement import Quat, Vec3, matrix_quaternion
+from .placement import Quat, Vec3, matrix_quaternion, quaternion_product
 from .schema import FRAME_TOKENS  # noqa: F401  (the values of sedris:frame, with the other attributes' values)
 
 #: The frames :func:`~sedris_light.usd.writer.write_stage` writes; the first is the default.
@@ -120,15 +120,6 @@ def _rounded(numerator: int, denominator: int) -> float:
         return math.inf if (numerator < 0) == (denominator < 0) else -math.inf
 
 
-def _product(a: Quat, b: Quat) -> Quat:
-    aw, ax, ay, az = a
-    bw, bx, by, bz = b
-    return (aw * bw - ax * bx - ay * by - az * bz,
-            aw * bx + ax * bw + ay * bz - az * by,
-            aw * by - ax * bz + ay * bw + az * bx,
-            aw * bz + ax * by - ay * bx + az * bw)
-
-
 # -- the frame -------------------------------------------------------------------------------------------------------
 
 class LocalFrame:
@@ -204,7 +195,7 @@ class LocalFrame:
 
     def rotate_orientation(self, orientation: Quat) -> Quat:
         """The orientation quaternion (w, x, y, z) in local axes: q_R q, normalised, w >= 0."""
-        w, x, y, z = _product(self.quaternion, tuple(float(c) for c in orientation))  # type: ignore[arg-type]
+        w, x, y, z = quaternion_product(self.quaternion, tuple(float(c) for c in orientation))  # type: ignore[arg-type]
         norm = math.sqrt(w * w + x * x + y * y + z * z)
         if w < 0.0:
             norm = -norm

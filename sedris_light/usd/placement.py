@@ -57,6 +57,16 @@ def matrix_quaternion(m: Sequence[Sequence[float]]) -> Quat:
 IDENTITY_QUATERNION: Quat = (1.0, 0.0, 0.0, 0.0)
 
 
+def quaternion_product(a: Quat, b: Quat) -> Quat:
+    """The Hamilton product a b of two quaternions (w, x, y, z): the rotation b, then a."""
+    aw, ax, ay, az = a
+    bw, bx, by, bz = b
+    return (aw * bw - ax * bx - ay * by - az * bz,
+            aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw)
+
+
 def cone_angle_degrees(horizontal_width: float, vertical_width: float) -> float:
     """``inputs:shaping:cone:angle``: the smallest cone about f that holds the lobe, in degrees, within [0, 180].
 
