@@ -58,6 +58,19 @@ def _assert_matches(light, got_factor, got_source, exact: ref.ExactSource, scale
     assert got_source == exact.source, f"{what}: colour {got_source}, exact {exact.source}"
 
 
+def _attenuation_overflows(light, point, margin: float = 1.0) -> bool:
+    """Whether the exact attenuation at the point (within the radius) is beyond the largest binary64 / margin."""
+    if light.directional_class == "Infinite_Light":
+        return False
+    from mpmath import mp, mpf
+    with mp.workdps(40):
+        d = mp.sqrt(sum((mpf(p) - mpf(q)) ** 2 for p, q in zip(point, light.position)))
+        if light.source.radius > 0 and d >= light.source.radius:
+            return False
+        a, b, c = (mpf(k) for k in light.source.attenuation)
+        return 1 / (a + b * d + c * d * d) > mpf(np.finfo(np.float64).max) / margin
+
+
 def _attenuation_scale(light, point) -> float:
     """The attenuation's size at the point: the factor's error bound scales with it (no cancellation inside)."""
     if light.directional_class == "Infinite_Light":
@@ -142,6 +155,15 @@ def test_observer_factor_matches_the_multi_precision_reference(data):
     light = data.draw(source_lights())
     points = data.draw(observers(light))
     xs, ys, zs = _columns(points)
+    beyond = [k for k, point in enumerate(points) if _attenuation_overflows(light, point)]
+    if beyond:
+        # Factors so small (5e-324) that 1 / (a + b d + c d^2) exceeds binary64: no number to give, an error.
+        for evaluate in (sources.observers_reference, lambda *a: sources.observers_fast(*a, chunk=5)):
+            with pytest.raises(EvaluationError) as caught:
+                evaluate(light, xs, ys, zs)
+            assert caught.value.sample_index in beyond or _attenuation_overflows(
+                light, points[caught.value.sample_index], margin=4.0)
+        return
     reference = sources.observers_reference(light, xs, ys, zs)
     fast = sources.observers_fast(light, xs, ys, zs, chunk=5)
     for k, point in enumerate(points):
@@ -495,3 +517,27 @@ def test_the_valid_bases_of_the_invalid_cases_are_valid(tmp_path, make):
         assert loaded.ok and {i.code for i in loaded.issues} <= {"class-not-modelled"}, \
             [str(i) for i in loaded.issues]
         assert [light.directional_class for light in loaded.lights] == [make()["class"]]
+
+
+def test_an_attenuation_beyond_the_largest_number_is_an_error_not_infinity():
+    light = make_light("Positional_Light", attenuation=(0.0, 0.0, 5e-324))
+    xs, ys, zs = _columns([(1e9, 0.0, 0.0), (0.0, 0.0, 1.0), (0.0, 0.5, 0.0)])
+    for evaluate in (sources.observers_reference, sources.observers_fast):
+        with pytest.raises(EvaluationError, match="observer sample 1 .*too small for that distance") as caught:
+            evaluate(light, xs, ys, zs)
+        assert caught.value.sample_index == 1
+    with pytest.raises(EvaluationError) as caught:
+        sources.observers_fast(light, xs, ys, zs, chunk=1)
+    assert caught.value.sample_index == 1   # counted among all the samples, not within its block
+    far = sources.observers_reference(light, xs[:1], ys[:1], zs[:1])[0]
+    assert far[0] == 1.0 / (5e-324 * (1e9 * 1e9)) and math.isfinite(far[0])   # far enough: a number again
+
+
+def test_a_factor_of_zero_adds_nothing_even_where_the_distance_overflows():
+    light = make_light("Positional_Light", attenuation=(2.0, 0.0, 0.0))
+    xs, ys, zs = _columns([(1e200, 1e200, 0.0), (3.0, 4.0, 0.0)])
+    for evaluate in (sources.observers_reference, sources.observers_fast):
+        factor, source, _ = evaluate(light, xs, ys, zs)
+        assert factor.tolist() == [0.5, 0.5]
+    linear = make_light("Positional_Light", attenuation=(1.0, 1.0, 0.0))
+    assert sources.observers_reference(linear, *_columns([(1e200, 1e200, 0.0)]))[0].tolist() == [0.0]

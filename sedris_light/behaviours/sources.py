@@ -111,7 +111,7 @@ def observers_fast(light, xs, ys, zs, *, chunk: int = FAST_CHUNK, threads: int |
 
     def block(lo: int) -> None:
         hi = min(lo + chunk, n)
-        factor = _fast_factor(light, xs[lo:hi], ys[lo:hi], zs[lo:hi])
+        factor = _fast_factor(light, xs[lo:hi], ys[lo:hi], zs[lo:hi], lo)
         intensity[lo:hi] = factor
         source[lo:hi] = colour_sources(factor)
 
@@ -127,8 +127,13 @@ def observers_fast(light, xs, ys, zs, *, chunk: int = FAST_CHUNK, threads: int |
 
 # ------------------------------------------------------------------------------------------------- the rules
 
-def attenuation(light, xs, ys, zs) -> np.ndarray:
-    """1 / (a + b·d + c·d²) with d = |P − L|, and 0 at d ≥ radius when radius > 0."""
+def attenuation(light, xs, ys, zs, first: int = 0) -> np.ndarray:
+    """1 / (a + b·d + c·d²) with d = |P − L|, and 0 at d ≥ radius when radius > 0.
+
+    Where that exceeds the largest binary64 (factors so small, such as 5e-324, that the denominator underflows at
+    the observer's distance) there is no number to give: :class:`EvaluationError` for the first such observer
+    (``first``: the index of ``xs[0]`` among the samples as given), whatever the cone, rather than an infinite
+    intensity that no output can hold."""
     src = light.source
     a, b, c = (float(f) for f in src.attenuation)
     if a == 0.0 and b == 0.0 and c == 0.0:
@@ -138,12 +143,24 @@ def attenuation(light, xs, ys, zs) -> np.ndarray:
     dx, dy, dz = xs - lx, ys - ly, zs - lz
     with np.errstate(over="ignore"):          # a distance that overflows is simply far: factor 0
         d = np.sqrt(dx * dx + dy * dy + dz * dz)
-        denominator = a + b * d + c * (d * d)
-    with np.errstate(divide="ignore"):        # d = 0 (the apex) never reaches here; a = 0 with d > 0 is fine
+        # A factor of 0 contributes nothing at any distance, also where d overflows (0 * inf would be NaN).
+        denominator = np.full(d.shape, a)
+        if b != 0.0:
+            denominator += b * d
+        if c != 0.0:
+            denominator += c * (d * d)
+    with np.errstate(divide="ignore", over="ignore"):   # d = 0 never reaches here; an overflow is refused below
         factor = 1.0 / denominator
     radius = float(src.radius)
     if radius > 0.0:
         factor[d >= radius] = 0.0
+    beyond = np.flatnonzero(np.isinf(factor))
+    if beyond.size:
+        k = int(beyond[0])
+        raise EvaluationError(f"observer sample {first + k} (counting from 0), {float(d[k])!r} m from "
+                              f"{light.directional_class} {light.source_id}, gets the attenuation "
+                              f"1/{float(denominator[k])!r}, beyond the largest number: the attenuation factors "
+                              f"{tuple(src.attenuation)} are too small for that distance", sample_index=first + k)
     return factor
 
 
@@ -213,8 +230,8 @@ def colour_sources(factor: np.ndarray) -> np.ndarray:
 
 # ---------------------------------------------------------------------------------------------------- helpers
 
-def _fast_factor(light, xs, ys, zs) -> np.ndarray:
-    factor = attenuation(light, xs, ys, zs)
+def _fast_factor(light, xs, ys, zs, first: int = 0) -> np.ndarray:
+    factor = attenuation(light, xs, ys, zs, first)
     if light.directional_class != SPOT:
         return factor
     lit = np.flatnonzero(factor > 0.0)
