@@ -616,11 +616,11 @@ def _fast_equals_reference(module, light, observers):
     fast = module.observers_fast(light, observers)
     slow = module.observers_reference(light, observers)
     # The kernel and numpy's atan2 and hypot may differ in the last ulp: a sample that close to a jump may
-    # fall either way. Everywhere else they agree to a few ulps of the angles, which a narrow lobe or two blend
-    # planes close together magnify (by 1/a, 1/(U - L)): both are held to the exact reference below.
+    # fall either way (within 1e-12 rad of one, exactly on the edge of a lobe a half-turn wide, say, or straight
+    # behind a cone two half-turns wide, where several drawn samples may lie: either side is right). Everywhere
+    # else they agree on the colour, and to a few ulps of the angles, which a narrow lobe or two blend planes
+    # close together magnify (by 1/a, 1/(U - L)): both are held to the exact reference below.
     differ = fast[1] != slow[1]
-    assert differ.sum() <= 1
-    # Within 1e-12 rad of a jump (exactly on the edge of a lobe a half-turn wide, say) either side is right.
     exact = EXACT_OBSERVER[kind_of(light)]
     near_jump = np.zeros(len(differ), bool)
     for k, observer in enumerate(np.atleast_2d(observers)):
@@ -628,6 +628,7 @@ def _fast_equals_reference(module, light, observers):
             near_jump[k] = exact(light, observer).jump_distance <= 1e-12
         except mpl.AtLight:
             near_jump[k] = True
+    assert not (differ & ~near_jump).any(), np.flatnonzero(differ & ~near_jump)
     keep = ~differ & ~near_jump
     scales = [light.lobe.horizontal_width / 2, light.lobe.vertical_width / 2]
     if light.directional_class == "Blend_Directional_Light":
