@@ -11,22 +11,21 @@ than makes a difference to the speed). What pass 2 costs is its libm calls (atan
 each, the time to stream about ten samples), so it avoids them where it can, and the cone's filter is an ellipse
 rather than the box around its larger half-width, which lets through twice as many samples for a 40 x 20 lobe.
 
-Every kernel of both classes lives in this one file on purpose: numba's on-disk cache checks only the file of the
-function it compiled, so a kernel calling a compiled function from another file would keep running that
-function's old code after the other file changed. For the same reason the double-double helpers are copies of
-those in numerics (:func:`_two_sum`, :func:`_two_product`, :func:`_accurate_dot`, :func:`_accurate_components`),
-not imports.
+The kernels are compiled as the pyramid's are (:class:`sedris_light.numerics.KernelSet`), with the double-double
+helpers of numerics (``_two_sum``, ``_two_product``, ``_accurate_dot``, ``_accurate_components``) inlined into
+them. numba's on-disk cache checks only the file of the function it compiled: after editing those helpers in
+development, clear ``sedris_light/behaviours/__pycache__`` (an install is never edited).
 """
 from __future__ import annotations
 
 import math
-import types
 
 import numpy as np
 
 from .. import numerics
 from ..errors import EvaluationError
 from ..lights import Light
+from ..numerics import _accurate_components  # noqa: F401  (the numpy path's, and a shared kernel)
 
 SOURCE_NONE = numerics.SOURCE_NONE
 SOURCE_PRIMARY = numerics.SOURCE_PRIMARY
@@ -64,12 +63,13 @@ ELLIPSE_FILTER_MARGIN = 1e-9
 
 NAN = math.nan
 
-_KERNEL_NAMES: list[str] = []
-
-
-def _kernel(fn):
-    _KERNEL_NAMES.append(fn.__name__)
-    return fn
+# The numba kernels of this file, compiled on first use with the shared ones of numerics (see the bottom).
+_PARALLEL = {"_evaluate_parallel"}
+# Small helpers inlined at numba's level (the shared double-double ones are inlined by their own set).
+_INLINED = {"cone_zone", "blend_zone", "_axis_candidate", "_cone_candidate", "blend_weight_rule", "_norm", "_angle",
+            "_compare_angle"}
+KERNELS = numerics.KernelSet(globals(), parallel=_PARALLEL, inlined=_INLINED, uses=(numerics.SHARED_KERNELS,))
+_kernel = KERNELS
 
 
 # ------------------------------------------------------------------------------------------------- plain Python
@@ -165,6 +165,33 @@ def check_observers(light: Light, x, y, z):
     return xs, ys, zs
 
 
+def observers_in_blocks(light: Light, xs, ys, zs, chunk: int, zone, rules, hidden):
+    """The numpy path of a lobe for observer positions, block by block: the rounded frame components, what is
+    ``hidden(px, py, pz, z)`` decided on them (as the kernel decides it), the components formed again in
+    double-double where ``zone(x, y, z)``, then ``rules(x, y, z)`` -> (intensity, source, weight) on those.
+
+    Raises numerics' EvaluationError (with ``sample_index``) for an observer at the light's position.
+    """
+    xs, ys, zs = check_observers(light, xs, ys, zs)
+    bad = numerics._first_at_light(light, xs, ys, zs)
+    if bad >= 0:
+        numerics._raise_at_light(light, bad)
+    n = xs.shape[0]
+    intensity, source, weight = np.empty(n), np.empty(n, np.uint8), np.empty(n)
+    for lo in range(0, n, chunk):
+        hi = min(lo + chunk, n)
+        px, py, pz = xs[lo:hi], ys[lo:hi], zs[lo:hi]
+        x, y, z = rounded_components(light, px, py, pz)
+        hide = hidden(px, py, pz, z)
+        redo_components(light, px, py, pz, x, y, z, zone(x, y, z))
+        value, code, w = rules(x, y, z)
+        value[hide] = 0.0
+        code[hide] = SOURCE_NONE
+        w[hide] = np.nan
+        intensity[lo:hi], source[lo:hi], weight[lo:hi] = value, code, w
+    return intensity, source, weight
+
+
 def far_mask(light: Light, xs, ys, zs):
     lx, ly, lz = light.position
     dx, dy, dz = xs - lx, ys - ly, zs - lz
@@ -232,55 +259,6 @@ def direction_from_angles(h: np.ndarray, v: np.ndarray, behind: np.ndarray):
 
 
 # ---------------------------------------------------------------------------------------- kernels: helpers
-
-@_kernel
-def _two_sum(a, b):
-    # Knuth: s + e == a + b exactly. (A copy of the helper in numerics, see the module docstring.)
-    s = a + b
-    t = s - a
-    return s, (a - (s - t)) + (b - t)
-
-
-@_kernel
-def _two_product(a, b):
-    # Dekker: p + e == a * b exactly, by splitting each factor into two 26-bit halves (no FMA needed).
-    p = a * b
-    c = 134217729.0 * a
-    a_high = c - (c - a)
-    a_low = a - a_high
-    c = 134217729.0 * b
-    b_high = c - (c - b)
-    b_low = b - b_high
-    return p, ((a_high * b_high - p) + a_high * b_low + a_low * b_high) + a_low * b_low
-
-
-@_kernel
-def _accurate_dot(wx, ex, wy, ey, wz, ez, hx, lx, hy, ly, hz, lz):
-    """(w + e) . (h + l) to about an ulp of the result: the products of the high parts exactly, the rest as tails."""
-    p0, e0 = _two_product(wx, hx)
-    p1, e1 = _two_product(wy, hy)
-    p2, e2 = _two_product(wz, hz)
-    s, t0 = _two_sum(p0, p1)
-    s, t1 = _two_sum(s, p2)
-    tail = (t0 + t1) + (e0 + e1 + e2) + (wx * lx + wy * ly + wz * lz) + (ex * hx + ey * hy + ez * hz)
-    return s + tail
-
-
-@_kernel
-def _accurate_components(px, py, pz, lx, ly, lz, frame, high_at, low_at):
-    """x, y, z of P - L on the exact frame, each to about an ulp of itself; -0.0 made +0.0."""
-    wx, ex = _two_sum(px, -lx)
-    wy, ey = _two_sum(py, -ly)
-    wz, ez = _two_sum(pz, -lz)
-    h, lo = high_at, low_at
-    x = _accurate_dot(wx, ex, wy, ey, wz, ez, frame[h], frame[lo], frame[h + 1], frame[lo + 1], frame[h + 2],
-                      frame[lo + 2])
-    y = _accurate_dot(wx, ex, wy, ey, wz, ez, frame[h + 3], frame[lo + 3], frame[h + 4], frame[lo + 4], frame[h + 5],
-                      frame[lo + 5])
-    z = _accurate_dot(wx, ex, wy, ey, wz, ez, frame[h + 6], frame[lo + 6], frame[h + 7], frame[lo + 7], frame[h + 8],
-                      frame[lo + 8])
-    return x + 0.0, y + 0.0, z + 0.0
-
 
 @_kernel
 def cone_zone(x, y, z):
@@ -607,31 +585,9 @@ def _evaluate_parallel(px, py, pz, p, out_i, out_s, out_w, chunk, blocks):
 
 # ------------------------------------------------------------------------------------------------ compiling
 
-_JIT_OPTIONS = dict(cache=True, nogil=True, fastmath=False)   # fastmath off: IEEE comparisons, NaN, -0.0, no FMA
-_PARALLEL = {"_evaluate_parallel"}
-_INLINED = {"_two_sum", "_two_product", "_accurate_dot", "cone_zone", "blend_zone", "_axis_candidate",
-            "_cone_candidate", "blend_weight_rule", "_norm", "_angle",
-            "_compare_angle"}
-_jit: dict | None = None
 prange = range                                                # numba.prange in the compiled namespace
 
 
 def compiled() -> dict:
-    """The compiled kernels by name; compiled (or loaded from numba's cache) on first use, as in numerics."""
-    global _jit
-    if _jit is None:
-        import numba
-        namespace = dict(globals())
-        namespace["prange"] = numba.prange
-        for name in _KERNEL_NAMES:
-            fn = globals()[name]
-            copy = types.FunctionType(fn.__code__, namespace, fn.__name__, fn.__defaults__, fn.__closure__)
-            copy.__qualname__, copy.__module__, copy.__doc__ = fn.__qualname__, fn.__module__, fn.__doc__
-            options = dict(_JIT_OPTIONS)
-            if name in _PARALLEL:
-                options["parallel"] = True
-            elif name in _INLINED:
-                options["inline"] = "always"
-            namespace[name] = numba.njit(**options)(copy)
-        _jit = namespace
-    return _jit
+    """The compiled kernels by name; compiled (or loaded from numba's cache) on first use."""
+    return KERNELS.compiled()

@@ -90,24 +90,9 @@ def observers_reference(light: Light, xs, ys=None, zs=None, *, chunk: int = lb.N
     Positions as three float64 arrays or one N x 3 array. Raises numerics' EvaluationError (with
     ``sample_index``) for an observer at the light's position.
     """
-    xs, ys, zs = lb.check_observers(light, xs, ys, zs)
-    bad = numerics._first_at_light(light, xs, ys, zs)
-    if bad >= 0:
-        numerics._raise_at_light(light, bad)
-    n = xs.shape[0]
-    intensity, source, weight = np.empty(n), np.empty(n, np.uint8), np.empty(n)
-    for lo in range(0, n, chunk):
-        hi = min(lo + chunk, n)
-        px, py, pz = xs[lo:hi], ys[lo:hi], zs[lo:hi]
-        x, y, z = lb.rounded_components(light, px, py, pz)
-        lb.redo_components(light, px, py, pz, x, y, z, lb.blend_zone(x, y, z))
-        value, code, w = _rules(light, np.arctan2(x, z), np.arctan2(y, z))
-        far = lb.far_mask(light, px, py, pz)
-        value[far] = 0.0
-        code[far] = lb.SOURCE_NONE
-        w[far] = np.nan
-        intensity[lo:hi], source[lo:hi], weight[lo:hi] = value, code, w
-    return intensity, source, weight
+    return lb.observers_in_blocks(light, xs, ys, zs, chunk, lb.blend_zone,
+                                  lambda x, y, z: _rules(light, np.arctan2(x, z), np.arctan2(y, z)),
+                                  lambda px, py, pz, z: lb.far_mask(light, px, py, pz))
 
 
 def kernel_parameters(light: Light) -> np.ndarray:

@@ -105,25 +105,11 @@ def observers_reference(light: Light, xs, ys=None, zs=None, *, chunk: int = lb.N
     Positions as three float64 arrays or one N x 3 array. Raises numerics' EvaluationError (with
     ``sample_index``) for an observer at the light's position.
     """
-    xs, ys, zs = lb.check_observers(light, xs, ys, zs)
-    bad = numerics._first_at_light(light, xs, ys, zs)
-    if bad >= 0:
-        numerics._raise_at_light(light, bad)
-    n = xs.shape[0]
-    intensity, source, weight = np.empty(n), np.empty(n, np.uint8), np.empty(n)
-    for lo in range(0, n, chunk):
-        hi = min(lo + chunk, n)
-        px, py, pz = xs[lo:hi], ys[lo:hi], zs[lo:hi]
-        x, y, z = lb.rounded_components(light, px, py, pz)
-        # Hidden is decided on the rounded components, as the kernel does; the rules on the accurate ones.
-        hidden = lb.far_mask(light, px, py, pz) | (light.invisible_behind & (z < 0))
-        lb.redo_components(light, px, py, pz, x, y, z, lb.cone_zone(x, y, z))
-        value, code, w = _rules(light, x, y, z, np.arctan2(y, z))
-        value[hidden] = 0.0
-        code[hidden] = lb.SOURCE_NONE
-        w[hidden] = np.nan
-        intensity[lo:hi], source[lo:hi], weight[lo:hi] = value, code, w
-    return intensity, source, weight
+    def hidden(px, py, pz, z):   # on the rounded components, as the kernel decides it
+        return lb.far_mask(light, px, py, pz) | (light.invisible_behind & (z < 0))
+
+    return lb.observers_in_blocks(light, xs, ys, zs, chunk, lb.cone_zone,
+                                  lambda x, y, z: _rules(light, x, y, z, np.arctan2(y, z)), hidden)
 
 
 def kernel_parameters(light: Light) -> np.ndarray:
