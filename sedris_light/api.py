@@ -5,18 +5,17 @@ commands that need a usable model (convert, evaluate): it raises :class:`Invalid
 """
 from __future__ import annotations
 
-import contextlib
-import gc
 import os
 import stat
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import BinaryIO
+from typing import Any, BinaryIO
 
 from . import formats
 from .build import build
 from .errors import InvalidTransmittal, SedrisLightError
 from .formats import ReadFailure
+from .gc_pause import collector_paused
 from .issues import Issue, make_issue
 from .lights import Light
 from .model import Transmittal
@@ -31,6 +30,8 @@ class Loaded:
     path: str
     transmittal: Transmittal | None
     issues: list[Issue] = field(default_factory=list)
+    #: The tree as read, when asked for (:func:`check_bytes`'s ``keep_tree``).
+    tree: Any = None
 
     @property
     def ok(self) -> bool:
@@ -162,13 +163,17 @@ def _read_limited(fh, first: int, max_bytes: int) -> bytes | None:
     return chunks[0] if len(chunks) == 1 else b"".join(chunks)
 
 
-def check_bytes(data: bytes, name: str = "<input>", encoding: str | None = None) -> Loaded:
-    """Check a transmittal given as bytes; ``encoding`` is ``json`` or ``xml`` (else judged from name and data)."""
+def check_bytes(data: bytes, name: str = "<input>", encoding: str | None = None, *,
+                keep_tree: bool = False) -> Loaded:
+    """Check a transmittal given as bytes; ``encoding`` is ``json`` or ``xml`` (else judged from name and data).
+
+    ``keep_tree``: also keep the tree as read (its JSON form, which the checker does not change) in
+    ``Loaded.tree``, for a caller that writes it out."""
     adapter = formats.by_name(encoding) if encoding else formats.adapter_for(name, data)
     if adapter is None:
         return Loaded(name, None, [make_issue("format-unknown", "not a .json or .xml file, and its first character "
                                               "is neither '{' nor '<'", "")])
-    with _collector_paused():
+    with collector_paused():
         try:
             raw = adapter.read(data)
         except ReadFailure as failure:
@@ -179,31 +184,7 @@ def check_bytes(data: bytes, name: str = "<input>", encoding: str | None = None)
         issues += raw.verify(result.members_seen)
     issues = [_located(issue, raw.locate) for issue in issues]
     errors = any(i.severity == "error" for i in issues)
-    return Loaded(name, None if errors else result.transmittal, issues)
-
-
-@contextlib.contextmanager
-def _collector_paused():
-    """Pause the cyclic garbage collector while a tree is built.
-
-    A transmittal becomes millions of small acyclic objects; CPython's collector would scan the growing heap again
-    and again (it makes ``json.loads`` itself several times slower on a large file), and finds nothing to free.
-
-    Afterwards they are handed to the oldest generation at once (``gc.freeze`` moves every tracked object to the
-    permanent generation, ``gc.unfreeze`` back into the oldest), rather than left in the youngest, whose next
-    collection would scan them all (on 100,000 lights, as long again as the whole build). Skipped when the
-    program has frozen objects of its own, which unfreezing would release.
-    """
-    was_enabled = gc.isenabled()
-    gc.disable()
-    try:
-        yield
-    finally:
-        if gc.get_freeze_count() == 0:
-            gc.freeze()
-            gc.unfreeze()
-        if was_enabled:
-            gc.enable()
+    return Loaded(name, None if errors else result.transmittal, issues, raw.tree if keep_tree else None)
 
 
 def _located(issue: Issue, locate) -> Issue:

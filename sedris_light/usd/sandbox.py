@@ -344,15 +344,11 @@ def _checked(tree_bytes: bytes, name: str, status: dict[str, Any], child: _Child
     """The tree, once the checker of every input finds no error in it; else its errors, located on the stage."""
     from ..api import check_bytes
     prims, palette_sources = status.get("prims", []), status.get("palette", [])
-    with collector_paused():
-        loaded = check_bytes(tree_bytes, name, encoding="json")
-        errors = [i for i in loaded.issues if i.severity == "error"]
-        warning_count = sum(1 for i in loaded.issues if i.severity == "warning")
-        del loaded
-        try:
-            tree = json.loads(tree_bytes)
-        except ValueError:  # the checker has already said why
-            tree = None
+    loaded = check_bytes(tree_bytes, name, encoding="json", keep_tree=True)
+    errors = [i for i in loaded.issues if i.severity == "error"]
+    warning_count = sum(1 for i in loaded.issues if i.severity == "warning")
+    tree = loaded.tree   # None when the bytes did not parse (the checker has said why)
+    del loaded
     if errors:
         located = [_on_stage(issue, tree, prims, palette_sources) for issue in errors]
         first = located[0]
