@@ -10,14 +10,10 @@ import json
 import math
 from typing import Any, Sequence
 
-from pxr import Gf
-
 from . import frames
 from .errors import shorten
 
 _ORIGIN = (0.0, 0.0, 0.0)
-_MATRICES = {Gf.Matrix2d: "a 2x2 matrix", Gf.Matrix2f: "a 2x2 matrix of floats",
-             Gf.Matrix3f: "a 3x3 matrix of floats", Gf.Matrix4d: "a 4x4 matrix", Gf.Matrix4f: "a 4x4 matrix of floats"}
 
 
 def group_frame(reading: Any, srf: str | None) -> frames.LocalFrame | None:
@@ -38,18 +34,11 @@ def group_frame(reading: Any, srf: str | None) -> frames.LocalFrame | None:
         reading.problem("object-invalid", "xformOp:translate", "an ENU group has no xformOp:translate: "
                         f"{frames.FRAME_ORIGIN} and {frames.FRAME_ROTATION} place its lights")
     origin = reading.get(frames.FRAME_ORIGIN, "vec3", required=True)
-    rotation = reading.raw(frames.FRAME_ROTATION)
-    if rotation is None:
-        reading.problem("field-missing", frames.FRAME_ROTATION, f"{frames.FRAME_ROTATION} has no value")
-        return None
-    if type(rotation) is not Gf.Matrix3d:
-        shown = _MATRICES.get(type(rotation)) or _description(rotation)
-        reading.problem("field-type", frames.FRAME_ROTATION, f"{frames.FRAME_ROTATION} is {shown}, not a matrix3d")
-        return None
-    if origin is None:
+    rotation = reading.get(frames.FRAME_ROTATION, "matrix3d", required=True)
+    if origin is None or rotation is None:
         return None
     try:
-        return frames.LocalFrame(origin, [tuple(rotation.GetRow(i)) for i in range(3)])
+        return frames.LocalFrame(origin, rotation)
     except ValueError as exc:
         reading.problem("field-range", frames.FRAME_ROTATION, f"{frames.FRAME_ROTATION}: {exc}")
         return None
@@ -73,12 +62,3 @@ def light_position(reading: Any, origin: Sequence[float],
         where = "plus the group's origin" if frame is None else "taken out of the group's ENU frame"
         reading.problem("field-range", "xformOp:translate", f"xformOp:translate {where} is not finite")
     return position
-
-
-def _description(value: Any) -> str:
-    kind = type(value)
-    if kind is str:
-        return f"the text {shorten(json.dumps(value), 40)}"
-    if kind in (int, float, bool):
-        return f"the {kind.__name__} {shorten(repr(value), 40)}"
-    return f"a value of type {shorten(kind.__name__, 40)}"

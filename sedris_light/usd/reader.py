@@ -92,8 +92,10 @@ _VECTORS = {Gf.Vec2d: 2, Gf.Vec2f: 2, Gf.Vec2h: 2, Gf.Vec2i: 2, Gf.Vec3i: 3, Gf.
             Gf.Vec4i: 4, Gf.Quatd: 4, Gf.Quatf: 4, Gf.Quath: 4}
 # What an id or name cannot hold: what XML cannot hold and USD cannot store (as the JSON reader refuses them).
 _BAD_CHARACTER = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\ud800-\udfff\ufffe\uffff]")
+_MATRICES = {Gf.Matrix2d: "a 2x2 matrix", Gf.Matrix2f: "a 2x2 matrix of floats", Gf.Matrix3d: "a 3x3 matrix",
+             Gf.Matrix3f: "a 3x3 matrix of floats", Gf.Matrix4d: "a 4x4 matrix", Gf.Matrix4f: "a 4x4 matrix of floats"}
 _EXPECTED = {"double": "a double", "bool": "a bool", "token": "a token", "string": "a string",
-             "vec3": "a 3-component vector"}
+             "vec3": "a 3-component vector", "matrix3d": "a matrix3d"}
 
 
 def _describe(value: Any) -> str:
@@ -111,6 +113,8 @@ def _describe(value: Any) -> str:
         return "a 3-component vector"
     if kind in _VECTORS:
         return f"a {_VECTORS[kind]}-component {'quaternion' if kind.__name__.startswith('Quat') else 'vector'}"
+    if kind in _MATRICES:
+        return _MATRICES[kind]
     if hasattr(value, "__len__") and kind.__module__.startswith("pxr"):
         try:
             return f"an array of {len(value)} values"
@@ -281,13 +285,25 @@ def _vec3(value):
     return (x, y, z)
 
 
+def _matrix3d(value):
+    """A Gf.Matrix3d as its three rows."""
+    if type(value) is not Gf.Matrix3d:
+        return _WRONG_TYPE
+    rows = tuple(tuple(float(c) for c in value.GetRow(i)) for i in range(3))
+    if not all(math.isfinite(c) for row in rows for c in row):
+        return _NOT_FINITE
+    return rows
+
+
 _CHECKS: dict[str, Callable[[Any], Any]] = {"double": _double, "bool": _bool, "token": _string, "string": _string,
-                                            "vec3": _vec3}
+                                            "vec3": _vec3, "matrix3d": _matrix3d}
 
 
 def _describe_numbers(value) -> str:
     if type(value) is float:
         return repr(value)
+    if type(value) is Gf.Matrix3d:
+        return "(" + ", ".join(_describe_numbers(tuple(value.GetRow(i))) for i in range(3)) + ")"
     return "(" + ", ".join(repr(float(v)) for v in value) + ")"
 
 
