@@ -226,20 +226,11 @@ def _default_text(value) -> str | None:
     return repr(value) if isinstance(value, float) else str(value)
 
 
-def _field_models(cls_name: str) -> list:
-    annotation = description.FIELDS_BY_CLASS[cls_name]
-    if isinstance(annotation, type):
-        return [annotation]
-    args = typing.get_args(annotation)
-    union = args[0] if args else annotation
-    return list(typing.get_args(union))
-
-
 def class_fields(cls_name: str) -> list[tuple[str, str, bool, str | None]]:
     """(name, simple type, required?, default) of each field, in the class description's order. A colour's
     fields are the union of its three models, all optional but colour_model: XSD 1.0 has no co-occurrence
     constraints, so which go with which colour_model is the validator's."""
-    models = _field_models(cls_name)
+    models = description.field_models(cls_name)
     out: dict[str, tuple[str, str, bool, str | None]] = {}
     for model in models:
         for name, info in model.model_fields.items():

@@ -11,38 +11,22 @@ unit_text = description.unit_text
 
 
 def _type_text(info) -> str:
-    annotation = info.annotation
-    if annotation is bool:
-        return "boolean"
-    if annotation is int:
-        return "integer"
-    if annotation is float:
-        return "real"
-    origin = typing.get_origin(annotation)
-    if origin is list:
-        (item,) = typing.get_args(annotation)
-        item = typing.get_args(item)[0] if typing.get_origin(item) is typing.Annotated else item
-        return "vector of 3 reals" if item is float else "set of names"
-    if origin is typing.Literal:
-        values = typing.get_args(annotation)
+    kind = description.value_kind(info.annotation)
+    if kind == "enum":
+        values = typing.get_args(info.annotation)
         return "one of " + ", ".join(f"`{v}`" for v in values) if len(values) <= 3 else \
             f"enumerant ({len(values)} names)"
-    return "text"
+    return _KIND_TEXT[kind]
+
+
+_KIND_TEXT = {"bool": "boolean", "int": "integer", "real": "real", "vector": "vector of 3 reals",
+              "set": "set of names", "str": "text"}
 
 
 def _cardinality(least: int, most: int | None) -> str:
     if most is None:
         return f"{least}..*"
     return str(least) if least == most else f"{least}..{most}"
-
-
-def _field_models(name: str) -> list:
-    annotation = description.FIELDS_BY_CLASS[name]
-    if isinstance(annotation, type):
-        return [annotation]
-    args = typing.get_args(annotation)
-    union = args[0] if args else annotation
-    return list(typing.get_args(union))
 
 
 def render_classes_markdown() -> str:
@@ -61,7 +45,7 @@ def render_classes_markdown() -> str:
         if model.TOP_LEVEL:
             out += ["Stands at the top level or inside a DRM container.", ""]
         rows = []
-        for fields_model in _field_models(name):
+        for fields_model in description.field_models(name):
             for field_name, info in fields_model.model_fields.items():
                 default = "required" if info.is_required() else repr(info.default)
                 rows.append(f"| `{field_name}` | {_type_text(info)} | {range_text(info)} | {unit_text(info)} | "

@@ -994,7 +994,8 @@ def _not_modelled_name(name: str) -> str:
     return name
 
 
-def _field_models(cls_name: str) -> list:
+def field_models(cls_name: str) -> list:
+    """The fields models of a class: one, or a colour's three (its union's members); [] for a class not modelled."""
     annotation = FIELDS_BY_CLASS.get(cls_name)
     if annotation is None:
         return []
@@ -1009,13 +1010,13 @@ def _field_models(cls_name: str) -> list:
 def field_names(cls_name: str) -> tuple[str, ...]:
     """Every field name a class may have (a colour: those of its three colour models)."""
     names: dict[str, None] = {}
-    for fields_model in _field_models(cls_name):
+    for fields_model in field_models(cls_name):
         names.update(dict.fromkeys(fields_model.model_fields))
     return tuple(names)
 
 
 def field_info(cls_name: str, name: str):
-    for fields_model in _field_models(cls_name):
+    for fields_model in field_models(cls_name):
         if name in fields_model.model_fields:
             return fields_model.model_fields[name]
     return None
@@ -1030,6 +1031,23 @@ def enumerants(cls_name: str, name: str) -> tuple[str, ...]:
     if typing.get_origin(annotation) is list:
         (annotation,) = typing.get_args(annotation)
     return tuple(str(v) for v in typing.get_args(annotation)) if typing.get_origin(annotation) is Literal else ()
+
+
+def value_kind(annotation) -> str:
+    """What a field's annotation holds: ``bool``, ``int``, ``real``, ``vector`` (3 reals), ``set`` (of names),
+    ``enum`` (one name) or ``str``."""
+    if annotation is bool:
+        return "bool"
+    if annotation is int:
+        return "int"
+    if annotation is float:
+        return "real"
+    origin = typing.get_origin(annotation)
+    if origin is list:
+        (item,) = typing.get_args(annotation)
+        item = typing.get_args(item)[0] if typing.get_origin(item) is typing.Annotated else item
+        return "vector" if item is float else "set"
+    return "enum" if origin is Literal else "str"
 
 
 def _number_text(value: float) -> str:
@@ -1083,7 +1101,7 @@ def usd_field_attributes() -> list[tuple[str, str, Any, Any]]:
         model = NODE_BY_CLASS[name]
         if model.drm_class != name or model.USD_PREFIX is None:
             continue
-        for fields_model in _field_models(name):
+        for fields_model in field_models(name):
             for field_name, info in fields_model.model_fields.items():
                 out.append((usd_attribute_name(model.USD_PREFIX, field_name), name, field_name, info))
     return out

@@ -14,7 +14,6 @@ issues, so reading a clean file costs nothing for them.
 from __future__ import annotations
 
 import re
-import typing
 from functools import lru_cache
 from typing import Any
 
@@ -317,38 +316,13 @@ def _convert(text: str, kind: str | None) -> Any:
 @lru_cache(maxsize=None)
 def field_kinds(class_name: str) -> dict[str, str]:
     """Field name -> ``real``/``bool``/``int``/``vector``/``set``/``str`` for a modelled class, from the model."""
-    from ..model import FIELDS_BY_CLASS
-    model = FIELDS_BY_CLASS.get(class_name)
-    if model is None:
-        return {}
+    from ..model import field_models, value_kind
     kinds: dict[str, str] = {}
-    for member in _union_members(model):
+    for member in field_models(class_name):
         for name, info in member.model_fields.items():
-            kinds[name] = _kind(info.annotation)
+            kind = value_kind(info.annotation)
+            kinds[name] = "str" if kind == "enum" else kind   # an enumerant is read as any text, then checked
     return kinds
-
-
-def _union_members(model: Any) -> list[Any]:
-    if isinstance(model, type):
-        return [model]
-    args = typing.get_args(model)  # Annotated[Union[...], ...]
-    union = args[0] if args else model
-    return list(typing.get_args(union))
-
-
-def _kind(annotation: Any) -> str:
-    if annotation is bool:
-        return "bool"
-    if annotation is int:
-        return "int"
-    if annotation is float:
-        return "real"
-    origin = typing.get_origin(annotation)
-    if origin is list:
-        (item,) = typing.get_args(annotation)
-        item = typing.get_args(item)[0] if typing.get_origin(item) is typing.Annotated else item
-        return "vector" if item is float else "set"
-    return "str"
 
 
 # ------------------------------------------------------------------------------------------------ locate
