@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 from mpmath import mp, mpf
 
-from mp_reference import DIGITS, exact_frame
+from mp_reference import DIGITS, AtLight, NoDirection, _dot, _vec, exact_frame  # noqa: F401
 
 NONE, PRIMARY = 0, 1
 
@@ -24,22 +24,6 @@ class ExactSource:
     factor: float           # the exact factor, rounded to a double only at the end
     source: int             # 0 none, 1 primary
     jump_distance: float    # to the nearest jump (relative for the radius, radians for angles); inf if none
-
-
-class AtLight(Exception):
-    """The observer is at a Positional_ or Spot_Light's position."""
-
-
-class NoDirection(Exception):
-    """An angle pair that is no direction, or an angle outside [-pi, pi]."""
-
-
-def _vec(values):
-    return [mpf(float(c)) for c in values]
-
-
-def _dot(a, b):
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
 def _cone_and_drop(light, theta, cx, cy, h, v):

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from mpmath import mp, mpf
 
 import mp_reference as steady
+from mp_reference import _cross, _dot, _unit, _vec as _v
 
 DIGITS = steady.DIGITS
 NONE, PRIMARY, SECONDARY = steady.NONE, steady.PRIMARY, steady.SECONDARY
@@ -31,23 +32,6 @@ class ExactAtTime:
     source: int
     jump_distance: float      # radians (or relative distance at the range limit) to the nearest jump in space
     switch_distance: float    # seconds from t to the nearest switch on or off; inf if none
-
-
-def _v(values):
-    return [mpf(float(c)) for c in values]
-
-
-def _dot(a, b):
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-
-
-def _cross(a, b):
-    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-
-
-def _unit(a):
-    n = mp.sqrt(_dot(a, a))
-    return [c / n for c in a]
 
 
 def _cycles(light):
