@@ -258,8 +258,9 @@ def author_layer(layer: Sdf.Layer, groups: Sequence[LightGroup], *, srf: str | N
     if enu and srf == GEOCENTRIC:
         stage_frame = enu_frame(placement.geocentric_origin(light.position for g in groups for light in g.lights))
     for group_index, group in enumerate(groups):
-        origin = group_origin(group)
         local = stage_frame if group.srf == GEOCENTRIC else None
+        # In the ENU frame the lights are placed by the frame alone; the group's own origin is not needed.
+        origin = local.origin if local is not None else group_origin(group)
         group_spec = _author_group(world, group_names.claim(group.name), group, origin, local)
         paths.append(str(group_spec.path))
         _author_lights(group_spec, group_index, group, origin, samples, ies_assets or {},
