@@ -39,19 +39,22 @@ class _Worker:
     process: Any
     conn: Connection
     held: deque = field(default_factory=deque)  # indices handed to it and not answered yet, in order
+    alone: bool = False  # it is trying again an input a worker died on: nothing else until it answers
 
 
 def run_pool(items: Sequence, work: Callable[[Any], Any], on_death: Callable[[Any, int], Any], *, size: int,
-             chunk: int = 1, context=None) -> Iterator[Any]:
+             chunk: int = 1, ahead: int = 0, context=None) -> Iterator[Any]:
     """``work(item)`` for every item, in worker processes, yielded in input order.
 
     ``work`` must not raise (it is the caller's job to turn its failures into results). ``on_death(item,
     exitcode)`` makes the result of an item whose worker died on it ``ATTEMPTS`` times (``exitcode`` is
     ``-signal`` for a signal, as in :attr:`multiprocessing.Process.exitcode`). ``size``: workers at most.
-    ``chunk``: inputs handed to a worker at a time. ``context``: the multiprocessing context to start workers
+    ``chunk``: inputs handed to a worker at a time. ``ahead``: batches a worker is handed beyond the one it works
+    on (it takes them in while it works, so that it never waits for the parent between inputs; worth it when an
+    input is costly to make or to send, as a tile's lights are). ``context``: the multiprocessing context to start workers
     with (default: fork on Linux); with another than fork, ``work`` must pickle.
     """
-    pool = _Pool(items, work, on_death, size, chunk, context or _CONTEXT)
+    pool = _Pool(items, work, on_death, size, chunk, context or _CONTEXT, ahead)
     try:
         yield from pool.results()
     finally:
@@ -59,8 +62,9 @@ def run_pool(items: Sequence, work: Callable[[Any], Any], on_death: Callable[[An
 
 
 class _Pool:
-    def __init__(self, items, work, on_death, size, chunk, context=_CONTEXT):
+    def __init__(self, items, work, on_death, size, chunk, context=_CONTEXT, ahead=0):
         self.context = context
+        self.ahead = max(0, ahead)
         self.items = items
         self.work = work
         self.on_death = on_death
@@ -80,7 +84,8 @@ class _Pool:
         parent, child = self.context.Pipe()
         # What a forked worker inherits of the other pipes (a worker started otherwise inherits nothing).
         inherited = [w.conn for w in self.workers] + [parent] if self.context.get_start_method() == "fork" else []
-        process = self.context.Process(target=_serve, args=(child, self.work, inherited), daemon=True)
+        process = self.context.Process(target=_serve, args=(child, self.work, inherited, self.ahead > 0),
+                                       daemon=True)
         # Ctrl-C and SIGTERM held off across the fork: the worker sets its own handlers first (a Ctrl-C meeting
         # the command line's handler in a worker would print a traceback), and the parent acts on it after.
         held = _block(_STOPPING)
@@ -105,15 +110,17 @@ class _Pool:
 
     def _hand_out(self) -> None:
         for worker in self.workers:
-            if worker.held:
-                continue
-            if self.retries:
-                batch = [self.retries.popleft()]
-            else:
-                batch = [self.queue.popleft() for _ in range(min(self.chunk, len(self.queue)))]
-            if not batch:
-                return
-            self._send(worker, batch)
+            # An input a worker died on is tried again alone: nothing is queued behind it, nor it behind another.
+            while not worker.alone and (not worker.held or (not self.retries
+                                                            and len(worker.held) <= self.chunk * self.ahead)):
+                if self.retries:
+                    batch = [self.retries.popleft()]
+                    worker.alone = True
+                else:
+                    batch = [self.queue.popleft() for _ in range(min(self.chunk, len(self.queue)))]
+                if not batch:
+                    return
+                self._send(worker, batch)
 
     def _send(self, worker: _Worker, batch: list[int]) -> None:
         worker.held.extend(batch)
@@ -155,6 +162,7 @@ class _Pool:
             while worker.conn.poll():
                 index, result = worker.conn.recv()
                 self.done[index] = result
+                worker.alone = False
                 if worker.held and worker.held[0] == index:
                     worker.held.popleft()
                 else:  # cannot happen (a worker answers in order), but never lose track of an input
@@ -178,6 +186,7 @@ class _Pool:
             if self.deaths[culprit] < ATTEMPTS:
                 fresh = self._start()  # alone, in a process that has held nothing else
                 if fresh is not None:
+                    fresh.alone = True
                     self._send(fresh, [culprit])
                 else:
                     self.retries.append(culprit)
@@ -233,8 +242,10 @@ def _unblock(signals: set) -> None:
         signal.pthread_sigmask(signal.SIG_UNBLOCK, signals)
 
 
-def _serve(conn: Connection, work: Callable[[Any], Any], inherited: list[Connection]) -> None:
-    """A worker: ``work`` each input it is handed, sending back each result at once, until told to leave."""
+def _serve(conn: Connection, work: Callable[[Any], Any], inherited: list[Connection], ahead: bool = False) -> None:
+    """A worker: ``work`` each input it is handed, sending back each result at once, until told to leave.
+    ``ahead``: the parent hands it inputs while it works, which a thread takes in (else the parent's send of a
+    large input would wait for this worker to finish the one before)."""
     # Ctrl-C is the parent's to handle (it stops the workers); SIGTERM simply ends a worker (not the command
     # line's handler, inherited through fork, which would print a traceback).
     signal.signal(signal.SIGINT, signal.SIG_IGN)
@@ -244,9 +255,10 @@ def _serve(conn: Connection, work: Callable[[Any], Any], inherited: list[Connect
     # worker whose parent was killed waiting for input for ever instead of seeing the end of its pipe.
     for other in inherited:
         other.close()
+    receive = _received_in_thread(conn) if ahead else conn.recv
     while True:
         try:
-            batch = conn.recv()
+            batch = receive()
         except (EOFError, OSError):
             return
         if batch is None:
@@ -257,6 +269,35 @@ def _serve(conn: Connection, work: Callable[[Any], Any], inherited: list[Connect
                 conn.send((index, result))
             except OSError:
                 return
+
+
+def _received_in_thread(conn: Connection) -> Callable[[], Any]:
+    """What ``conn`` receives, taken in by a thread as it comes: a function that gives the next (or raises the
+    EOFError or OSError that ended the pipe)."""
+    import queue
+    import threading
+    inbox: queue.SimpleQueue = queue.SimpleQueue()
+
+    def take_in() -> None:
+        while True:
+            try:
+                item = conn.recv()
+            except (EOFError, OSError) as exc:
+                inbox.put(exc)
+                return
+            inbox.put(item)
+            if item is None:
+                return
+
+    threading.Thread(target=take_in, name="sedris-light-inbox", daemon=True).start()
+
+    def receive() -> Any:
+        item = inbox.get()
+        if isinstance(item, BaseException):
+            raise item
+        return item
+
+    return receive
 
 
 def connect_dask(scheduler: str, connect_timeout: float):

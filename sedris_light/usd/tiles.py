@@ -769,8 +769,10 @@ def _author_tiles(context: _Context, groups, origins, names, tiles, samples, job
     # (measured: 12-16 MB a tile of 5,000 lights, 1.6 GB a worker after 50 tiles of 10,000; spawned: flat).
     spawned = multiprocessing.get_context("spawn")
     items = _LazyJobs(groups, origins, names, tiles, samples)
+    # ahead=1: a worker has its next tile's lights before it finishes a tile, instead of waiting while this process
+    # writes the tile it sent and packs the next one.
     results = run_pool(items, functools.partial(_pool_item, context_bytes), _pool_death, size=size, chunk=1,
-                       context=spawned)
+                       ahead=1, context=spawned)
     try:
         for outcome in results:
             yield _result(outcome, shown(target))
