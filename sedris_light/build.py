@@ -209,6 +209,9 @@ class _Builder:
     second_pass: bool = False
     #: Whether the nodes of Points are used (else a memoised Point's node is one shared stand-in: validate).
     nodes_wanted: bool = True
+    #: In a second pass whose issues count for nothing, the lights wanted (ids, or pointers of lights without one),
+    #: when not all are: the others are passed over unchecked (``evaluate --light``).
+    wanted: Any = None
     #: Points checked, by their content but id and location: see :meth:`memo_point`.
     point_memo: dict = field(default_factory=dict)
     #: Association issues reported so far (to tell a Point whose associations all resolved cleanly).
@@ -352,6 +355,8 @@ class _Builder:
 
     def container_item(self, raw: Any, pointer: str, depth: int, at_top: bool) -> None:
         """An object at the top level or inside a DRM container: keep Points and groups, look through containers."""
+        if self.wanted is not None and type(raw) is dict and self._unwanted(raw, pointer):
+            return
         cls, node = self.object(raw, pointer, depth, parent=None)
         if cls in _TOP_LEVEL:
             if node is not None:
@@ -362,6 +367,14 @@ class _Builder:
         elif cls is not None and description.classify(cls) == "modelled" and at_top:
             self.add("component-unexpected", f"{cls} cannot stand at the top level (only "
                      f"{', '.join(description.TOP_LEVEL)} and DRM containers can)", pointer)
+
+    def _unwanted(self, raw: dict, pointer: str) -> bool:
+        cls = raw.get("class")
+        spec = _SPECS.get(cls) if type(cls) is str else None
+        if spec is None or not (spec.canonical == "Point" or spec.canonical in description.LIGHT_SOURCES):
+            return False
+        key = raw["id"] if "id" in raw else pointer
+        return type(key) is str and key not in self.wanted
 
     # ------------------------------------------------------------------ one object
 

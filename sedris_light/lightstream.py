@@ -140,7 +140,8 @@ def stream_lights(source: BinaryIO, encoding: str, on_light: Callable[[Any], Non
         return second[0].node
 
     checked = check_source(source, encoding, on_node=consumer.node, on_restart=lambda: _restart(consumer, on_restart),
-                           issues_factory=issues_factory, on_start=_attach(consumer), on_node_again=again)
+                           issues_factory=issues_factory, on_start=_attach(consumer), on_node_again=again,
+                           wanted_again=ids)
     consumer.flush()
     if second:
         second[0].flush()

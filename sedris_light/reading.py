@@ -20,7 +20,7 @@ from __future__ import annotations
 import os
 import stat
 from dataclasses import dataclass, field
-from typing import Any, BinaryIO, Callable
+from typing import Any, BinaryIO, Callable, Container
 
 from .build import _Builder
 from .errors import AnotherPass, InputReadError, ReadFailure, WholeFile
@@ -65,7 +65,7 @@ def check_source(source: BinaryIO, encoding: str, *, on_node: Callable[[Any], No
                  issues_factory: Callable[[], list] | None = None,
                  on_start: Callable[[Any], None] | None = None,
                  on_node_again: Callable[[Any], Callable[[Any], None] | None] | None = None,
-                 keep_nodes: bool = True) -> Checked:
+                 keep_nodes: bool = True, wanted_again: Container[str] | None = None) -> Checked:
     """Check the transmittal in the seekable binary ``source`` (read from where it stands), in ``encoding``
     (``json`` or ``xml``). ``on_node`` takes each valid top-level node as it is made (else they are kept in
     ``Checked.nodes``); ``issues_factory`` makes the :class:`~.issues.IssueSink` the checker's issues go to (a
@@ -73,7 +73,9 @@ def check_source(source: BinaryIO, encoding: str, *, on_node: Callable[[Any], No
     checker before it reads (a consumer reads the transmittal's srf from it). ``on_node_again``, called with the
     checker once the source has been read, may ask for every node once more: it returns their consumer (then the
     source is read again, if the associations did not need it already), or None. ``keep_nodes`` False: the nodes
-    ``on_node`` is given are not used (validate), so that a Point the checker has seen before need not be built."""
+    ``on_node`` is given are not used (validate), so that a Point the checker has seen before need not be built.
+    ``wanted_again``: the ids (or pointers) of the only lights ``on_node_again``'s consumer wants; a second pass
+    whose issues count for nothing then passes over the others unchecked."""
     start = source.tell()
     facts = None
     passes = 0
@@ -109,7 +111,7 @@ def check_source(source: BinaryIO, encoding: str, *, on_node: Callable[[Any], No
         if builder.forward or again is not None:
             passes += 1
             source.seek(start)
-            _read_again(source, encoding, builder, facts, again, chunk_size)
+            _read_again(source, encoding, builder, facts, again, chunk_size, wanted_again)
         first, last = reader.first_issues(), reader.last_issues()
         ok = not (builder.issues.any_error or any(i.severity == "error" for i in first + last))
         issues = reader.finish_positions(first + list(builder.issues) + last)
@@ -118,7 +120,8 @@ def check_source(source: BinaryIO, encoding: str, *, on_node: Callable[[Any], No
                        builder.parameters)
 
 
-def _read_again(source: BinaryIO, encoding: str, first: _Builder, facts, on_node, chunk_size: int) -> None:
+def _read_again(source: BinaryIO, encoding: str, first: _Builder, facts, on_node, chunk_size: int,
+                wanted: Container[str] | None = None) -> None:
     """The second pass: a checker that resolves each association against ``first``'s tables as it reads, its
     issues going to ``first``'s (when ``first`` left them to it); nothing else of it counts. Its valid top-level
     nodes go to ``on_node``, when given."""
@@ -128,6 +131,7 @@ def _read_again(source: BinaryIO, encoding: str, first: _Builder, facts, on_node
         builder.resolver = first
     else:
         builder.forward = True   # the first pass resolved them all: none is looked at again
+        builder.wanted = wanted  # and nothing of this pass counts but its nodes
     reader = _reader(encoding, TextStream(source, chunk_size), builder, facts)
     builder.locate = reader.locate
     builder.locate_later = reader.locate_later

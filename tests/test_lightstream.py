@@ -95,6 +95,32 @@ def test_only_the_lights_named_are_given():
     assert result.count == len(every)
 
 
+@pytest.mark.parametrize("encoding", ["json", "xml"])
+@pytest.mark.parametrize("layout", [tables_after, lambda t: in_container(tables_after(t))],
+                         ids=["tables-after", "container-tables-after"])
+def test_a_second_pass_for_some_lights_checks_only_those(monkeypatch, encoding, layout):
+    from sedris_light import build
+    moved = layout(json.loads((SAMPLES / "runway.json").read_text()))
+    data = json.dumps(moved).encode() if encoding == "json" else xml_format.write(moved)
+    _, every, _ = streamed(data, encoding)
+    wanted = {every[3].source_id, every[-1].source_id, "no-such-light"}
+    built = {False: 0, True: 0}
+    original = build._Builder.object
+
+    def counted(self, raw, pointer, depth, parent):
+        if parent is None:
+            built[self.second_pass] += 1
+        return original(self, raw, pointer, depth, parent)
+
+    monkeypatch.setattr(build._Builder, "object", counted)
+    result, lights, restarts = streamed(data, encoding, ids=wanted)
+    assert result.passes == 2 and restarts
+    assert lights == [every[3], every[-1]]
+    assert result.count == len(every)
+    # The first pass checks every object; the second only the two lights (and the container around them).
+    assert built[False] > len(every) and built[True] <= 3
+
+
 def test_lights_of_a_file_with_errors_are_said_to_be_no_lights():
     tree = json.loads((SAMPLES / "runway.json").read_text())
     tree["objects"].append({"class": "Point", "id": "bad", "components": [{"class": "Location_3D"}]})
