@@ -132,7 +132,8 @@ def _read_again(source: BinaryIO, encoding: str, first: _Builder, facts, on_node
     else:
         builder.forward = True   # the first pass resolved them all: none is looked at again
         builder.wanted = wanted  # and nothing of this pass counts but its nodes
-    reader = _reader(encoding, TextStream(source, chunk_size), builder, facts)
+    # The reader's own checks (duplicate keys, characters) were made by the first pass and would be lost here.
+    reader = _reader(encoding, TextStream(source, chunk_size), builder, facts, reader_checks=False)
     builder.locate = reader.locate
     builder.locate_later = reader.locate_later
     with collector_paused():
@@ -170,10 +171,10 @@ def _whole(source: BinaryIO, encoding: str, on_node, passes: int, on_start=None,
                    transmittal is not None, None, passes + 1, nodes, parameters=parameters)
 
 
-def _reader(encoding: str, text: TextStream, builder, facts):
+def _reader(encoding: str, text: TextStream, builder, facts, reader_checks: bool = True):
     if encoding == "json":
         from .formats.json_stream import JsonStream
-        return JsonStream(text, builder, facts)
+        return JsonStream(text, builder, facts, reader_checks=reader_checks)
     from .formats.xml_stream import XmlStream
     return XmlStream(text, builder, facts)
 
