@@ -15,7 +15,8 @@ Prints the host (``lscpu``'s model name), then one line per SRF: seconds, nanose
 the baseline.
 
 ``--convert M``: ``srf_convert_overhead`` (SPEC 2.1's cost, target <= 0.05): M of those lights written as
-GEOCENTRIC_3D, GEODETIC_3D and UTM_3D transmittals (the seed's light at each point), each converted by
+GEOCENTRIC_3D, GEODETIC_3D and UTM_3D transmittals (the seed's light at each point, aimed along its local east with
+its vertical axis up: the same physical lights, their vectors written in each SRF's axes), each converted by
 ``sedris-light convert`` as a user runs it (a fresh process, the default tiling), best of two by CPU time of the
 process tree; the figure is (geographic - geocentric) / geocentric for the worse of geodetic and UTM. Printed
 besides it: ``srf_convert_share``, the conversion of the coordinates alone (``convert`` above, scaled to M lights)
@@ -140,21 +141,33 @@ def main(argv=None) -> int:
     return 0
 
 
-def write_transmittal(path: Path, name: str, parameters: dict, coordinates: np.ndarray) -> None:
-    """The seed's light at each of ``coordinates`` (in SRF ``name``), streamed to ``path``."""
+def write_transmittal(path: Path, name: str, parameters: dict, coordinates: np.ndarray,
+                      vectors: tuple[np.ndarray, np.ndarray] | None = None) -> None:
+    """The seed's light at each of ``coordinates`` (in SRF ``name``), streamed to ``path``; ``vectors``: each
+    light's (light direction, vertical axis) in that SRF's axes, (N, 3) each (else the seed's own)."""
     seed = json.loads((Path(HERE).parent / "samples" / "pyramid-example-1.json").read_text())
     point, palette = seed["objects"]
     template = json.dumps(point, separators=(",", ":"))
     head, tail = template.split('"id":"L"', 1)
     location = '"coordinates":[0.0,0.0,0.0]'
+    direction, vertical = '"unit_vector":[1,0,0]', '"unit_vector":[0,0,1]'
+    assert tail.count(direction) == tail.count(vertical) == 1
+    tail = tail.replace(location, "@L").replace(direction, "@D").replace(vertical, "@V")
     header = {"format": "sedris-light/1", "name": "srf-bench", "srf": name}
     if parameters:
         header["srf_parameters"] = parameters
     with open(path, "w", encoding="utf-8") as fh:
         fh.write(json.dumps(header)[:-1] + ', "objects": [\n' + json.dumps(palette) + ",\n")
+        seed_d, seed_v = [1, 0, 0], [0, 0, 1]
+        d_all = vectors[0].tolist() if vectors is not None else None
+        v_all = vectors[1].tolist() if vectors is not None else None
         for i, c in enumerate(coordinates.tolist()):
+            d = d_all[i] if d_all is not None else seed_d
+            v = v_all[i] if v_all is not None else seed_v
             fh.write(("," if i else "") + head + f'"id":"L{i:07d}"' +
-                     tail.replace(location, f'"coordinates":[{c[0]!r},{c[1]!r},{c[2]!r}]') + "\n")
+                     tail.replace("@L", f'"coordinates":[{c[0]!r},{c[1]!r},{c[2]!r}]')
+                     .replace("@D", f'"unit_vector":[{d[0]!r},{d[1]!r},{d[2]!r}]')
+                     .replace("@V", f'"unit_vector":[{v[0]!r},{v[1]!r},{v[2]!r}]') + "\n")
         fh.write("]}\n")
 
 
@@ -171,9 +184,16 @@ def convert_overhead(m: int, per_light: dict[str, float]) -> None:
     wanted = {srf.GEOCENTRIC: {}, srf.GEODETIC: {}, srf.UTM: {"zone": ZONE, "hemisphere": "NORTH"}}
     with tempfile.TemporaryDirectory(prefix="sedris-srf-bench-") as folder:
         sources = {}
+        # The same physical lights in every SRF: each aimed along its own local east, its vertical axis its own
+        # up (the seed's vectors read in the geodetic SRF's axes), written in each SRF's axes. (The seed's vectors
+        # as they are would aim every geocentric light the same way, which the crate writer stores once.)
+        east_up = cases[srf.GEODETIC][0].vector_bases(cases[srf.GEODETIC][1])[:, :, [0, 2]]   # ECEF columns
         for name, parameters in wanted.items():
+            frame, coordinates = cases[name]
+            bases = frame.vector_bases(coordinates)            # this SRF's axes, as ECEF columns
+            own = np.einsum("kji,kjl->kil", bases, east_up)    # the two vectors in this SRF's axes
             sources[name] = Path(folder) / f"{name.lower()}.json"
-            write_transmittal(sources[name], name, parameters, cases[name][1])
+            write_transmittal(sources[name], name, parameters, coordinates, (own[:, :, 0], own[:, :, 1]))
         best = {name: math.inf for name in wanted}
         for _ in range(2):
             for name, source in sources.items():

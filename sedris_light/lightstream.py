@@ -20,6 +20,7 @@ import tempfile
 from dataclasses import dataclass, field
 from typing import Any, BinaryIO, Callable, Container, Iterator
 
+from .lights import pickler
 from .model import ColourIndex, ColourTableGroup, GEOGRAPHIC_SRFS, LIGHT_SOURCES
 from .reading import Checked, check_source
 from .resolve import _point_light, _source_light, frame_of, to_earth
@@ -190,7 +191,7 @@ class Spool:
             return
         self._file.seek(0, os.SEEK_END)
         self._offsets.append(self._file.tell())
-        pickle.dump(self._pending, self._file, protocol=pickle.HIGHEST_PROTOCOL)
+        pickler(self._file).dump(self._pending)
         self._pending = []
 
     def __len__(self) -> int:

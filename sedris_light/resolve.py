@@ -2,7 +2,8 @@
 from __future__ import annotations
 
 import colorsys
-from dataclasses import replace
+from dataclasses import fields, replace
+from operator import attrgetter
 from typing import Container
 
 from .lights import Flashing, Light, LightColour, Lobe, Moving, Source, Strobing
@@ -129,28 +130,45 @@ def to_earth(lights: list[Light], frame) -> list[Light]:
         return lights
     import numpy as np
     positions, bases = frame.convert(np.array([light.position for light in lights], dtype=np.float64))
+    turned = _Turned(bases)
+    places = positions.tolist()
     out = []
     for k, light in enumerate(lights):
-        basis = bases[k]
-
-        def turned(vector) -> tuple[float, float, float]:
-            x, y, z = vector
-            return unit_of((basis[0, 0] * x + basis[0, 1] * y + basis[0, 2] * z,
-                            basis[1, 0] * x + basis[1, 1] * y + basis[1, 2] * z,
-                            basis[2, 0] * x + basis[2, 1] * y + basis[2, 2] * z))
-        changes: dict = {"position": tuple(float(c) for c in positions[k]), "location_as_read": light.position}
+        values = _LIGHT_FIELDS(light)
+        values = list(values)
+        values[_POSITION], values[_LOCATION_AS_READ] = tuple(places[k]), light.position
         lobe = light.lobe
         if lobe is not None:
-            changes["lobe"] = Lobe(lobe.horizontal_width, lobe.vertical_width, turned(lobe.light_direction),
-                                   turned(lobe.vertical_axis), lobe.read_light_direction, lobe.read_vertical_axis)
+            values[_LOBE] = Lobe(lobe.horizontal_width, lobe.vertical_width, turned(k, lobe.light_direction),
+                                 turned(k, lobe.vertical_axis), lobe.read_light_direction, lobe.read_vertical_axis)
         if light.moving is not None:
             moving = light.moving
-            changes["moving"] = Moving(moving.speed, moving.delay, turned(moving.direction), moving.direction)
+            values[_MOVING] = Moving(moving.speed, moving.delay, turned(k, moving.direction), moving.direction)
         if light.source is not None and light.source.direction is not None:
-            changes["source"] = replace(light.source, direction=turned(light.source.direction),
-                                        direction_as_read=light.source.direction)
-        out.append(replace(light, **changes))
+            values[_SOURCE] = replace(light.source, direction=turned(k, light.source.direction),
+                                      direction_as_read=light.source.direction)
+        out.append(Light(*values))
     return out
+
+
+# A light's fields in order (a record is rebuilt from them: dataclasses.replace costs twice as much a light).
+_LIGHT_NAMES = tuple(f.name for f in fields(Light))
+_LIGHT_FIELDS = attrgetter(*_LIGHT_NAMES)
+_POSITION, _LOCATION_AS_READ, _LOBE, _MOVING, _SOURCE = (
+    _LIGHT_NAMES.index(name) for name in ("position", "location_as_read", "lobe", "moving", "source"))
+
+
+class _Turned:
+    """Vectors turned from an SRF's axes at each light's location into ECEF ones (``bases[k]``'s columns) and
+    normalised as on read (:func:`~sedris_light.model.unit_of`), each light's as plain floats."""
+
+    def __init__(self, bases):
+        self.rows = bases.tolist()
+
+    def __call__(self, k: int, vector) -> tuple[float, float, float]:
+        (b00, b01, b02), (b10, b11, b12), (b20, b21, b22) = self.rows[k]
+        x, y, z = vector
+        return unit_of((b00 * x + b01 * y + b02 * z, b10 * x + b11 * y + b12 * z, b20 * x + b21 * y + b22 * z))
 
 
 def resolve_lights(transmittal: Transmittal, ids: Container[str] | None = None) -> list[Light]:

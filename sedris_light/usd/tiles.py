@@ -43,13 +43,10 @@ that was killed). A run that fails removes the tiles it added. One writer at a t
 from __future__ import annotations
 
 import contextlib
-import copyreg
 import dataclasses
 import errno
 import hashlib
-import io
 import math
-import operator
 import os
 import pickle
 import stat
@@ -65,7 +62,7 @@ from pxr import Gf, Sdf, Vt
 from .. import atomic
 from ..errors import OutputError, SedrisLightError, UsdExportError
 from ..lightstream import Spool
-from ..lights import Flashing, Light, LightColour, Lobe, Moving, Source, Strobing
+from ..lights import Light, pack
 from ..paths import shown
 from ..workers import connect_dask
 from . import photometry, placement
@@ -316,27 +313,6 @@ def stage_origin(positions: np.ndarray) -> tuple[float, float, float]:
 
 # -- what travels to a worker --------------------------------------------------------------------------------------
 
-_DATACLASSES = (Light, LightColour, Lobe, Flashing, Strobing, Moving, Source)
-_PICKLE_TABLE = copyreg.dispatch_table.copy()
-
-
-def _reducer(cls):
-    fields = operator.attrgetter(*(f.name for f in dataclasses.fields(cls)))
-    return lambda obj: (cls, fields(obj))
-
-
-for _cls in _DATACLASSES:
-    _PICKLE_TABLE[_cls] = _reducer(_cls)
-
-
-def pack(obj: Any) -> bytes:
-    """``obj`` pickled, the light records as their fields in order (about twice as fast as the dataclasses' own
-    pickling, and a little smaller: some 200 bytes a light)."""
-    buffer = io.BytesIO()
-    pickler = pickle.Pickler(buffer, 5)
-    pickler.dispatch_table = _PICKLE_TABLE
-    pickler.dump(obj)
-    return buffer.getvalue()
 
 
 @dataclass(frozen=True)
