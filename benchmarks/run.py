@@ -20,7 +20,16 @@ best of several runs (the machine is shared; other load only ever adds time):
 * ``methods`` benchmarks/methods.py: throughput and worst error of the evaluation methods, the Pareto front
               (method_library_on_front: bar = 1), the IES grid steps; with a chart path, the chart;
 * ``batch``   benchmarks/batch_bench.py: files per second of ``sedris-light validate`` with --jobs 1 and 2
-              (1,000 sample files, 200 quick; no bar).
+              (1,000 sample files, 200 quick; no bar);
+* ``host``    benchmarks/host_bench.py: host_parallel_speedup, what two processes give on this host (no bar);
+* ``srf``     benchmarks/srf_bench.py --convert 100000: srf_convert_overhead (bar <= 0.05), srf_convert_share;
+* ``tiles``   benchmarks/tiles_bench.py --lights 1000000: tiled_convert_time_ratio (bar <= 0.5),
+              tiled_open_root_ratio (<= 0.01), tiled_open_all_ratio (<= 1.0), tiled_peak_process_mb (<= 1536);
+* ``scale``   benchmarks/scale_bench.py (100,000 and 1,000,000 lights, four layouts, every command; about two hours
+              and 20 GB of disk): scale_validate_json_ratio (bar <= 3), every scale_<command>_time_ratio (<= 1.2).
+
+``srf``, ``tiles`` and ``scale`` run in the full mode only (or when named with --only): their bars are at a million
+lights. A figure printed with a tag (``scale_evaluate_time_ratio[xml-top]: ...``) is held to the bar of its name.
 
 A fresh process per area keeps one area's heap (10M-sample arrays, a 100,000-light model) from slowing the next.
 
@@ -65,6 +74,13 @@ BARS = {
     "parse_json_ratio": ("<=", 3.0),
     "parse_xml_ratio": ("<=", 1.5),
     "method_library_on_front": (">=", 1.0),
+    "srf_convert_overhead": ("<=", 0.05),
+    "tiled_convert_time_ratio": ("<=", 0.5),
+    "tiled_open_root_ratio": ("<=", 0.01),
+    "tiled_open_all_ratio": ("<=", 1.0),
+    "tiled_peak_process_mb": ("<=", 1536.0),
+    "scale_validate_json_ratio": ("<=", 3.0),
+    **{f"scale_{command}_time_ratio": ("<=", 1.2) for command in ("validate", "evaluate", "convert", "import")},
 }
 #: Figures that must be printed, bar or not.
 REQUIRED = ["eval_stream_ratio", "eval_inside_stream_ratio", "eval_python_speedup", "eval_max_abs_error",
@@ -72,7 +88,9 @@ REQUIRED = ["eval_stream_ratio", "eval_inside_stream_ratio", "eval_python_speedu
             "convert_sdf_time_ratio", "convert_sdf_memory_ratio", "convert_compact_time_ratio",
             "convert_compact_memory_ratio", "open_compact_ratio", "parse_json_ratio", "parse_xml_ratio"]
 _COMPARE = {">=": operator.ge, "<=": operator.le}
-SECTIONS = ("eval", "lobes", "time", "convert", "parse", "methods", "batch")
+SECTIONS = ("eval", "lobes", "time", "convert", "parse", "methods", "batch", "host", "srf", "tiles", "scale")
+#: Areas a quick run leaves out unless named (their bars are at a million lights).
+FULL_ONLY = ("srf", "tiles", "scale")
 
 
 def area(figure: str) -> str:
@@ -84,7 +102,7 @@ def area(figure: str) -> str:
         return "time"
     if first_two == "open_compact":
         return "convert"
-    return {"method": "methods"}.get(figure.split("_")[0], figure.split("_")[0])
+    return {"method": "methods", "tiled": "tiles"}.get(figure.split("_")[0], figure.split("_")[0])
 
 
 def commands(quick: bool, threads: int, chart: str | None) -> dict[str, list[str]]:
@@ -108,6 +126,11 @@ def commands(quick: bool, threads: int, chart: str | None) -> dict[str, list[str
         "parse": [py, str(HERE / "parse_bench.py"), "--lights", lights, "--repeat", "5"],
         "methods": methods,
         "batch": [py, str(HERE / "batch_bench.py"), "--files", "200" if quick else "1000"],
+        "host": [py, str(HERE / "host_bench.py")],
+        "srf": [py, str(HERE / "srf_bench.py"), "--n", "1000000", "--convert", "20000" if quick else "100000"],
+        "tiles": [py, str(HERE / "tiles_bench.py"), "--lights", "100000" if quick else "1000000",
+                  "--open-repeat", "2"],
+        "scale": [py, str(HERE / "scale_bench.py")] + (["--sizes", "10000,100000"] if quick else []),
     }
 
 
@@ -150,16 +173,18 @@ def check_bars(figures: dict[str, str], only: list[str]) -> list[str]:
     for name, (op, bar) in BARS.items():
         if area(name) not in only:
             continue
-        if name not in figures:
+        tagged = [key for key in figures if key == name or key.startswith(name + "[")]
+        if not tagged:
             print(f"bar_{name}: FAIL (missing)")
             if f"{name} (missing)" not in failed:
                 failed.append(f"{name} (missing)")
             continue
-        value = _number(figures[name])
-        ok = _COMPARE[op](value, bar)
-        print(f"bar_{name}: {'pass' if ok else 'FAIL'} ({figures[name]} {op} {bar:g})")
-        if not ok:
-            failed.append(name)
+        for key in tagged:
+            value = _number(figures[key])
+            ok = _COMPARE[op](value, bar)
+            print(f"bar_{key}: {'pass' if ok else 'FAIL'} ({figures[key]} {op} {bar:g})")
+            if not ok:
+                failed.append(key)
     return failed
 
 
@@ -177,12 +202,16 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="10,000 lights instead of 100,000; no chart")
     parser.add_argument("--threads", type=int, default=1, help="threads for the evaluation and its baseline")
-    parser.add_argument("--only", default=",".join(SECTIONS), help=f"comma-separated areas: {', '.join(SECTIONS)}")
+    parser.add_argument("--only", default=None, help=f"comma-separated areas: {', '.join(SECTIONS)} (default: all; "
+                        f"--quick leaves out {', '.join(FULL_ONLY)})")
     parser.add_argument("--chart", default=None,
                         help="write the chart here (default: docs/speed-accuracy.png in a full run, none in --quick)")
     parser.add_argument("--no-chart", action="store_true", help="do not write the chart")
     args = parser.parse_args(argv)
-    only = [s.strip() for s in args.only.split(",") if s.strip()]
+    if args.only is None:
+        only = [s for s in SECTIONS if not (args.quick and s in FULL_ONLY)]
+    else:
+        only = [s.strip() for s in args.only.split(",") if s.strip()]
     unknown = set(only) - set(SECTIONS)
     if unknown:
         parser.error(f"unknown areas: {', '.join(sorted(unknown))}")
