@@ -134,8 +134,7 @@ def to_earth(lights: list[Light], frame) -> list[Light]:
     places = positions.tolist()
     out = []
     for k, light in enumerate(lights):
-        values = _LIGHT_FIELDS(light)
-        values = list(values)
+        values = list(_LIGHT_FIELDS(light))
         values[_POSITION], values[_LOCATION_AS_READ] = tuple(places[k]), light.position
         lobe = light.lobe
         if lobe is not None:

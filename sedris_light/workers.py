@@ -51,8 +51,8 @@ def run_pool(items: Sequence, work: Callable[[Any], Any], on_death: Callable[[An
     ``-signal`` for a signal, as in :attr:`multiprocessing.Process.exitcode`). ``size``: workers at most.
     ``chunk``: inputs handed to a worker at a time. ``ahead``: batches a worker is handed beyond the one it works
     on (it takes them in while it works, so that it never waits for the parent between inputs; worth it when an
-    input is costly to make or to send, as a tile's lights are). ``context``: the multiprocessing context to start workers
-    with (default: fork on Linux); with another than fork, ``work`` must pickle.
+    input is costly to make or to send, as a tile's lights are). ``context``: the multiprocessing context to start
+    workers with (default: fork on Linux); with another than fork, ``work`` must pickle.
     """
     pool = _Pool(items, work, on_death, size, chunk, context or _CONTEXT, ahead)
     try:

@@ -311,9 +311,7 @@ def stage_origin(positions: np.ndarray) -> tuple[float, float, float]:
     return placement.geocentric_origin([tuple(float(v) for v in lows), tuple(float(v) for v in highs)])
 
 
-# -- what travels to a worker --------------------------------------------------------------------------------------
-
-
+# -- what travels to a worker (packed: sedris_light.lights.pack) ------------------------------------------------
 
 @dataclass(frozen=True)
 class _Context:
