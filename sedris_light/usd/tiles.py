@@ -57,7 +57,7 @@ from pathlib import Path
 from typing import Any, Callable, Iterable, Iterator, Mapping, Sequence
 
 import numpy as np
-from pxr import Gf, Sdf, Vt
+from pxr import Sdf, Vt
 
 from .. import atomic
 from ..errors import OutputError, SedrisLightError, UsdExportError
@@ -71,7 +71,7 @@ from .attributes import Where, light_attributes, sample_arrays
 from .attributes import _radius as _light_radius
 from .frames import FRAMES, LocalFrame, enu_frame, enu_rotation, geodetic
 from .naming import LIGHTS_PER_CHUNK, UniqueNames, chunk_name
-from .writer import (EARTH_FIXED, FORMAT, LAYOUTS, LOCATION, SUFFIXES, WORLD, LightGroup, StageSummary,
+from .writer import (EARTH_FIXED, FORMAT, LAYOUTS, SUFFIXES, WORLD, LightGroup, StageSummary,
                      _as_group, _author_group, _authored_intensity, _common_srf, check_options, _CompactLayout,
                      _FlatLayout, _keep_exact_location, author_layer)
 
@@ -406,11 +406,6 @@ def author_tile(context: _Context, job: _Job) -> TileResult:
             path = placer.light(chunk, names[k], light, attributes)
             if local is not None:
                 _keep_exact_location(layer, path, light, local, attributes)
-            if light.location_as_read is not None:
-                # As one layer writes it: the light's own value, so it never splits a compact type.
-                spec = Sdf.AttributeSpec(layer.GetPrimAtPath(path), LOCATION, _T.Double3, Sdf.VariabilityVarying,
-                                         True)
-                spec.default = Gf.Vec3d(*light.location_as_read)
             if span is not None and light.has_time_behaviour:
                 own = dict((a.name, v) for a, v in attributes.own)
                 notes += author_animation(layer.GetPrimAtPath(path), light, span, _authored_intensity(light, where),

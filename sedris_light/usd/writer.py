@@ -410,10 +410,6 @@ def _author_lights(group_spec: Sdf.PrimSpec, group_index: int, group: LightGroup
             path = place(chunk, names.claim(light.source_id), light, attributes)
             if local is not None:
                 _keep_exact_location(group_spec.layer, path, light, local, attributes)
-            if light.location_as_read is not None:
-                # A light's own value, authored on it in both layouts (so it never splits a compact type).
-                spec = Sdf.AttributeSpec(group_spec.layer.GetPrimAtPath(path), LOCATION, _T.Double3, _VARYING, True)
-                spec.default = Gf.Vec3d(*light.location_as_read)
             if span is not None and light.has_time_behaviour:
                 # Time samples go on the light's own prim, whichever layout (a compact class holds defaults only).
                 own = dict((a.name, v) for a, v in attributes.own)
@@ -449,6 +445,8 @@ class _FlatLayout:
         prim = Sdf.PrimSpec(chunk, name, Sdf.SpecifierDef, attributes.prim_type)
         prim.SetInfo("apiSchemas", _schema_list(self._schemas, attributes.api_schemas))
         author(prim, in_table_order(attributes))
+        if light.location_as_read is not None:
+            _location_spec(prim).default = Gf.Vec3d(*light.location_as_read)
         return prim.path
 
     def finish(self) -> None:
@@ -462,6 +460,9 @@ class _Type:
     template: Sdf.Path                      # a light of this type, in the layout's scratch layer
     own: tuple[Sdf.AttributeSpec, ...]      # its own attributes, in the order of LightAttributes.own
     light_count: int = 0
+    #: The template with sedris:location besides (a geographic SRF's light), made when the first such light comes.
+    located: "_Type | None" = None
+    location: Sdf.AttributeSpec | None = None
 
 
 class _CompactLayout:
@@ -492,13 +493,20 @@ class _CompactLayout:
         if kind is None:
             kind = self._types[key] = self._new_type(light, attributes)
         kind.light_count += 1
-        for spec, (attribute, value) in zip(kind.own, attributes.own):
+        template = kind
+        if light.location_as_read is not None:
+            # A light's own value (it never splits a type), copied with the template like the other own values.
+            if kind.located is None:
+                kind.located = self._located(kind, attributes)
+            template = kind.located
+            template.location.default = Gf.Vec3d(*light.location_as_read)
+        for spec, (attribute, value) in zip(template.own, attributes.own):
             convert = attribute.to_usd
             spec.default = value if convert is None else convert(value)
         if chunk is not self._chunk:
             self._chunk, self._chunk_path = chunk, chunk.path
         path = self._chunk_path.AppendChild(name)
-        Sdf.CopySpec(self._scratch, kind.template, self._layer, path)
+        Sdf.CopySpec(self._scratch, template.template, self._layer, path)
         if attributes.typical:
             differing = tuple(item for item, held in zip(attributes.typical, kind.typical)
                               if not identical(item[1], held))
@@ -522,9 +530,22 @@ class _CompactLayout:
                     for a, _ in attributes.own)
         return _Type(spec, tuple(value for _, value in attributes.typical), template.path, own)
 
+    def _located(self, kind: _Type, attributes: LightAttributes) -> _Type:
+        template = Sdf.PrimSpec(self._scratch, f"{kind.template.name}_located", Sdf.SpecifierDef)
+        template.SetInfo("inheritPaths", Sdf.PathListOp.Create(prependedItems=[kind.spec.path]))
+        own = tuple(Sdf.AttributeSpec(template, a.name, a.type_name, a.variability, a.custom)
+                    for a, _ in attributes.own)
+        located = _Type(kind.spec, kind.typical, template.path, own)
+        located.location = _location_spec(template)
+        return located
+
     def finish(self) -> None:
         for kind in self._types.values():
             kind.spec.SetInfo("customData", {"sedris_light": {"typeLightCount": kind.light_count}})
+
+
+def _location_spec(prim: Sdf.PrimSpec) -> Sdf.AttributeSpec:
+    return Sdf.AttributeSpec(prim, LOCATION, _T.Double3, _VARYING, True)
 
 
 def _schema_list(cache: dict[tuple[str, ...], Sdf.TokenListOp], schemas: tuple[str, ...]) -> Sdf.TokenListOp:
