@@ -524,20 +524,21 @@ class _CompactLayout:
         spec.SetInfo("apiSchemas", _schema_list(self._schemas, attributes.api_schemas))
         author(spec, attributes.shared)
         author(spec, attributes.typical)
-        template = Sdf.PrimSpec(self._scratch, f"T{len(self._types)}", Sdf.SpecifierDef)
+        return self._template(f"T{len(self._types)}", spec, tuple(value for _, value in attributes.typical),
+                              attributes)
+
+    def _located(self, kind: _Type, attributes: LightAttributes) -> _Type:
+        located = self._template(f"{kind.template.name}_located", kind.spec, kind.typical, attributes)
+        located.location = _location_spec(self._scratch.GetPrimAtPath(located.template))
+        return located
+
+    def _template(self, name: str, spec: Sdf.PrimSpec, typical: tuple, attributes: LightAttributes) -> _Type:
+        """A light of class ``spec`` in the scratch layer: a ``def`` that inherits it, with the own attributes."""
+        template = Sdf.PrimSpec(self._scratch, name, Sdf.SpecifierDef)
         template.SetInfo("inheritPaths", Sdf.PathListOp.Create(prependedItems=[spec.path]))
         own = tuple(Sdf.AttributeSpec(template, a.name, a.type_name, a.variability, a.custom)
                     for a, _ in attributes.own)
-        return _Type(spec, tuple(value for _, value in attributes.typical), template.path, own)
-
-    def _located(self, kind: _Type, attributes: LightAttributes) -> _Type:
-        template = Sdf.PrimSpec(self._scratch, f"{kind.template.name}_located", Sdf.SpecifierDef)
-        template.SetInfo("inheritPaths", Sdf.PathListOp.Create(prependedItems=[kind.spec.path]))
-        own = tuple(Sdf.AttributeSpec(template, a.name, a.type_name, a.variability, a.custom)
-                    for a, _ in attributes.own)
-        located = _Type(kind.spec, kind.typical, template.path, own)
-        located.location = _location_spec(template)
-        return located
+        return _Type(spec, typical, template.path, own)
 
     def finish(self) -> None:
         for kind in self._types.values():
