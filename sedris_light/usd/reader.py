@@ -724,8 +724,7 @@ class Plan:
             for group, prim, shown, index in self._lights():
                 if group is not current:  # a group's indices count from 0; the output puts them after the last's
                     start, current = len(ids), group
-                point_id = _Reading(prim, id_issues, reader.path, prim_path=shown).text(
-                    "sedris:sourceId", "string", prim.GetName(), "id")
+                point_id = self._source_id(prim, shown, id_issues)
                 ids.append(point_id)
                 places.append(None if index is None else start + index)
                 point = self._point(prim, group, point_id, met, shown)
@@ -793,12 +792,14 @@ class Plan:
 
     def _ids(self) -> list[str]:
         """Every light's id, made unique: a repeat gets ``#n`` appended, the first n that no light has."""
-        ids: list[str] = []
-        for group, prim, shown, index in self._lights():
-            reading = _Reading(prim, self.reader.issues, self.reader.path, prim_path=shown)
-            ids.append(reading.text("sedris:sourceId", "string", prim.GetName(), "id"))
+        ids = [self._source_id(prim, shown, self.reader.issues) for _, prim, shown, _ in self._lights()]
         _unique(ids, None)
         return ids
+
+    def _source_id(self, prim: Usd.Prim, shown: str, issues: "_Issues") -> str:
+        """A light's id as its prim says (``sedris:sourceId``, else the prim's name), its problems to ``issues``."""
+        return _Reading(prim, issues, self.reader.path, prim_path=shown).text("sedris:sourceId", "string",
+                                                                            prim.GetName(), "id")
 
     def _point(self, prim: Usd.Prim, group: _Group, point_id: str, palette: "_Palette",
                shown: str = "") -> dict[str, Any] | None:
