@@ -39,7 +39,6 @@ class _Worker:
     process: Any
     conn: Connection
     held: deque = field(default_factory=deque)  # indices handed to it and not answered yet, in order
-    alone: bool = False  # it is trying again an input a worker died on: nothing else until it answers
 
 
 def run_pool(items: Sequence, work: Callable[[Any], Any], on_death: Callable[[Any, int], Any], *, size: int,
@@ -110,17 +109,24 @@ class _Pool:
 
     def _hand_out(self) -> None:
         for worker in self.workers:
-            # An input a worker died on is tried again alone: nothing is queued behind it, nor it behind another.
-            while not worker.alone and (not worker.held or (not self.retries
-                                                            and len(worker.held) <= self.chunk * self.ahead)):
+            while self._takes_more(worker):
                 if self.retries:
                     batch = [self.retries.popleft()]
-                    worker.alone = True
                 else:
                     batch = [self.queue.popleft() for _ in range(min(self.chunk, len(self.queue)))]
                 if not batch:
                     return
                 self._send(worker, batch)
+
+    def _takes_more(self, worker: _Worker) -> bool:
+        """Whether ``worker`` is handed another batch now: an idle one is; one at work up to ``ahead`` batches beyond
+        the one it works on, but not while an input a worker died on waits or is held (that one is tried alone:
+        nothing is queued behind it, nor it behind another)."""
+        if not worker.held:
+            return True
+        if self.retries or any(index in self.deaths for index in worker.held):
+            return False
+        return len(worker.held) <= self.chunk * self.ahead
 
     def _send(self, worker: _Worker, batch: list[int]) -> None:
         worker.held.extend(batch)
@@ -162,7 +168,6 @@ class _Pool:
             while worker.conn.poll():
                 index, result = worker.conn.recv()
                 self.done[index] = result
-                worker.alone = False
                 if worker.held and worker.held[0] == index:
                     worker.held.popleft()
                 else:  # cannot happen (a worker answers in order), but never lose track of an input
@@ -186,7 +191,6 @@ class _Pool:
             if self.deaths[culprit] < ATTEMPTS:
                 fresh = self._start()  # alone, in a process that has held nothing else
                 if fresh is not None:
-                    fresh.alone = True
                     self._send(fresh, [culprit])
                 else:
                     self.retries.append(culprit)
