@@ -160,9 +160,14 @@ class Light:
 
 # -- light records in pickles ----------------------------------------------------------------------------------------
 
+def field_values(cls) -> operator.attrgetter:
+    """A getter of a record's field values, in order, as a tuple (``cls(*values)`` makes the record again)."""
+    return operator.attrgetter(*(f.name for f in dataclasses.fields(cls)))
+
+
 def _reducer(cls):
-    fields = operator.attrgetter(*(f.name for f in dataclasses.fields(cls)))
-    return lambda obj: (cls, fields(obj))
+    values = field_values(cls)
+    return lambda obj: (cls, values(obj))
 
 
 _PICKLE_TABLE = copyreg.dispatch_table.copy()

@@ -3,10 +3,9 @@ from __future__ import annotations
 
 import colorsys
 from dataclasses import fields, replace
-from operator import attrgetter
 from typing import Container
 
-from .lights import Flashing, Light, LightColour, Lobe, Moving, Source, Strobing
+from .lights import Flashing, Light, LightColour, Lobe, Moving, Source, Strobing, field_values
 from .model import (AmbientColour, ColourIndex, ColourTableGroup, DiffuseColour, FlashingLightBehaviour,
                     InfiniteLight, InlineColour, LobeData, Location3D, MovingLightBehaviour, PrimitiveColour,
                     ReferenceVector, RotatingLightBehaviour, SpecularColour, SpotLight, StrobingLightBehaviour,
@@ -152,7 +151,7 @@ def to_earth(lights: list[Light], frame) -> list[Light]:
 
 # A light's fields in order (a record is rebuilt from them: dataclasses.replace costs twice as much a light).
 _LIGHT_NAMES = tuple(f.name for f in fields(Light))
-_LIGHT_FIELDS = attrgetter(*_LIGHT_NAMES)
+_LIGHT_FIELDS = field_values(Light)
 _POSITION, _LOCATION_AS_READ, _LOBE, _MOVING, _SOURCE = (
     _LIGHT_NAMES.index(name) for name in ("position", "location_as_read", "lobe", "moving", "source"))
 
