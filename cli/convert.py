@@ -137,7 +137,7 @@ def run_convert(options: ConvertOptions) -> None:
     from sedris_light import __version__
     from sedris_light.atomic import check_target
     from sedris_light.usd import LightGroup
-    from sedris_light.usd.tiles import export_stage
+    from sedris_light.usd.tiles import LightSpool, export_stage
 
     check_target(options.output, force=options.force)  # a bad target is found before the inputs are read
     sample_set = None
@@ -145,11 +145,10 @@ def run_convert(options: ConvertOptions) -> None:
         from sedris_light.evaluate import read_samples
         sample_set = read_samples(options.samples, options.common.max_bytes)
         sample_set.check()
-    from sedris_light.lightstream import Spool
     with Progress(enabled=on_terminal() and not options.common.quiet) as progress, contextlib.ExitStack() as held:
         progress.start("reading", len(options.inputs))
         # Each input's lights go to a spool on disk as they are checked: the stage is written from there.
-        spools = [held.enter_context(Spool()) for _ in options.inputs]
+        spools = [held.enter_context(LightSpool()) for _ in options.inputs]
         read = read_all_lights(options.inputs, options.common, lambda k: spools[k].append, progress,
                                on_restart_of=lambda k: spools[k].clear)
         groups = [LightGroup(item.name or _stem(item.path), item.srf, spool, item.srf_parameters)

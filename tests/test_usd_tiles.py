@@ -8,6 +8,7 @@ import dataclasses
 import json
 import math
 import os
+import pickle
 import random
 import shutil
 import signal
@@ -581,16 +582,52 @@ def test_the_command_line_writes_a_tiled_stage_and_says_so(tmp_path):
     assert away.returncode == 1 and away.stderr.count("\n") == 1 and "Dask scheduler" in away.stderr
 
 
-def test_lights_on_disk_give_the_tiles_lights_in_memory_give(tmp_path):
+@settings(max_examples=25, deadline=None)
+@given(st.integers(min_value=0, max_value=40), st.integers(min_value=1, max_value=9), st.data())
+def test_a_light_spool_keeps_what_a_pass_over_its_lights_would_find(count, batch, data):
+    from sedris_light.usd.animation import animation_span
+    lights = data.draw(st.sampled_from([varied_lights, animated_lights]))(count)
+    with tiles.LightSpool(batch=batch) as spool:
+        for light in lights[: count // 2]:
+            spool.append(light)
+        spool.clear()          # a second pass of the reader starts again
+        for light in lights:
+            spool.append(light)
+        assert list(spool) == lights and len(spool) == count
+        if count:
+            index = data.draw(st.integers(min_value=-count, max_value=count - 1))
+            assert spool[index] == lights[index]
+            assert pickle.loads(spool.packed_at(index)) == lights[index]
+        assert spool.source_ids == [light.source_id for light in lights]
+        assert spool.positions.shape == (count, 3)
+        assert spool.positions.tolist() == [list(light.position) for light in lights]
+        for span in (None, (1.0, 4.0)):
+            assert spool.time_reach.span(span) == animation_span(lights, span)
+
+
+@pytest.mark.parametrize("spool_class", ["Spool", "LightSpool"])
+def test_lights_on_disk_give_the_tiles_lights_in_memory_give(tmp_path, spool_class, monkeypatch):
     # The command line's groups are spools (lights read as a stream): sorted into tiles in one pass, not by seeking.
-    from sedris_light.lightstream import Spool
-    lights, _, _ = random_scene(5, count=90, srf=GEOCENTRIC)
-    with Spool(batch=7) as spool:
+    from sedris_light import lightstream
+    spool_type = getattr(tiles, spool_class) if spool_class == "LightSpool" else lightstream.Spool
+    lights, _, _ = random_scene(5, count=70, srf=GEOCENTRIC)
+    lights += animated_lights(20, GEOCENTRIC)     # a span to find
+    with spool_type(batch=7) as spool:
         for light in lights:
             spool.append(light)
         spooled = tiled_group(LightGroup("g", GEOCENTRIC, spool))
         assert spooled.partition is not None
+        if spool_class == "LightSpool":
+            # What it kept stands for a pass over its lights, which travel as their bytes: none is unpickled here.
+            assert list(spooled.source_ids) == [light.source_id for light in lights]
+            assert np.array_equal(spooled.positions, np.array([light.position for light in lights]))
+            monkeypatch.setattr(tiles.LightSpool, "__iter__", lambda self: pytest.fail("a pass over the lights"))
+            monkeypatch.setattr(tiles.LightSpool, "__getitem__", lambda self, i: pytest.fail("a light sought"))
+            real = tiles.author_tile
+            monkeypatch.setattr(tiles, "author_tile", lambda context, job: real(context, job) if job.packed and all(
+                isinstance(raw, bytes) for raw in job.lights) else pytest.fail("a tile's lights unpickled here"))
         on_disk = write_tiled_stage([spooled], tmp_path / "disk.usda", tile_size=11, **OPTIONS)
+        monkeypatch.undo()
     in_memory = write_tiled_stage([tiled_group(LightGroup("g", GEOCENTRIC, lights))], tmp_path / "memory.usda",
                                   tile_size=11, **OPTIONS)
     assert len(on_disk.tile_files) == 9

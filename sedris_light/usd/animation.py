@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import math
 import re
+from dataclasses import dataclass
 from typing import Callable, Iterable, Sequence
 
 from pxr import Gf, Sdf
@@ -195,22 +196,37 @@ def animation_span(lights: Iterable[Light], time_span: tuple[float, float] | Non
     of the lights (a rotating light's period; a moving light's delay + :data:`MOVING_SPAN`), at most
     :data:`DEFAULT_SPAN_LIMIT` seconds.
     """
-    end = 0.0
-    changing = False
+    reach = TimeReach()
     for light in lights:
+        reach.add(light)
+    return reach.span(time_span)
+
+
+@dataclass(slots=True)
+class TimeReach:
+    """What :func:`animation_span` needs of a set of lights, gathered one light at a time (as a stream is read)."""
+    #: Whether any light changes in time.
+    changing: bool = False
+    #: The largest delay + period of the lights that change.
+    end: float = 0.0
+
+    def add(self, light: Light) -> None:
         if not light.has_time_behaviour:
-            continue
+            return
         for delay, period in _reaches(light):
-            changing = True
-            end = max(end, delay + period)
-    if not changing or (time_span is None and end <= 0.0):
-        return None
-    if time_span is not None:
-        start, stop = float(time_span[0]), float(time_span[1])
-        if not (math.isfinite(start) and math.isfinite(stop) and stop > start):
-            raise ValueError(f"time span {time_span!r}: END must be a finite time later than START")
-        return start, stop
-    return 0.0, min(end, DEFAULT_SPAN_LIMIT)
+            self.changing = True
+            self.end = max(self.end, delay + period)
+
+    def span(self, time_span: tuple[float, float] | None = None) -> tuple[float, float] | None:
+        """:func:`animation_span` of the lights added."""
+        if not self.changing or (time_span is None and self.end <= 0.0):
+            return None
+        if time_span is not None:
+            start, stop = float(time_span[0]), float(time_span[1])
+            if not (math.isfinite(start) and math.isfinite(stop) and stop > start):
+                raise ValueError(f"time span {time_span!r}: END must be a finite time later than START")
+            return start, stop
+        return 0.0, min(self.end, DEFAULT_SPAN_LIMIT)
 
 
 def _reaches(light: Light) -> list[tuple[float, float]]:

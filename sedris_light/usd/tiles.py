@@ -52,6 +52,7 @@ import pickle
 import stat
 import tempfile
 import traceback
+from array import array
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterable, Iterator, Mapping, Sequence
@@ -61,12 +62,12 @@ from pxr import Sdf, Vt
 
 from .. import atomic
 from ..errors import OutputError, SedrisLightError, UsdExportError
-from ..lightstream import Spool
+from ..lightstream import BATCH, Spool
 from ..lights import Light, pack
 from ..paths import shown
 from ..workers import connect_dask
 from . import photometry, placement
-from .animation import animation_span, author_animation, layer_time_metadata
+from .animation import TimeReach, author_animation, layer_time_metadata
 from .attributes import Where, light_attributes, sample_arrays
 from .attributes import _radius as _light_radius
 from .frames import FRAMES, LocalFrame, enu_frame, enu_rotation, geodetic
@@ -101,8 +102,9 @@ class TiledGroup:
     """The lights of one input transmittal, as a tiled stage reads them.
 
     ``positions``: (N, 3) float64, each light's ``Light.position`` (WGS 84 geocentric metres for an Earth-fixed
-    SRF, as the lights were converted; a local SRF's own metres). ``lights(indices)``: the lights at these indices (an ascending int64 array), in index order; called in
-    the parent, once for the pass over all lights and once per tile.
+    SRF, as the lights were converted; a local SRF's own metres). ``lights(indices)``: the lights at these indices
+    (an ascending int64 array), in index order; called in the parent, once for the pass over all lights (unless
+    ``source_ids`` and ``time_reach`` make it needless) and once per tile.
     """
     name: str
     srf: str
@@ -113,9 +115,65 @@ class TiledGroup:
     #: Called once with every tile's indices before any tile's lights are asked for (a group on disk sorts its
     #: lights into tiles in one pass, instead of seeking them light by light), or None.
     partition: Callable[[list[np.ndarray]], None] | None = None
+    #: Each light's ``source_id`` in order and the lights' :class:`~sedris_light.usd.animation.TimeReach`, when they
+    #: were kept as the lights were read (a :class:`LightSpool`'s): then the writer makes no pass over the lights
+    #: before the tiles (except for IES profiles, which need each lobe). None: it makes that pass.
+    source_ids: Sequence[str] | None = None
+    time_reach: TimeReach | None = None
+    #: ``lights(indices)`` as each light's pickle (:func:`~sedris_light.lights.pack`), or None: a tile's lights
+    #: then travel to its worker as the bytes they are kept in, never unpickled in the parent.
+    packed_lights: Callable[[np.ndarray], Iterable[bytes]] | None = None
 
     def __len__(self) -> int:
         return len(self.positions)
+
+
+class LightSpool(Spool):
+    """The spool of one transmittal's lights that a stage is written from (the command line appends each light as it
+    is checked).
+
+    Each light is kept pickled on its own, so that sorting the lights into tiles and sending a tile's lights to a
+    worker move their bytes and never unpickle them in the parent; iterating or indexing gives the lights. What a
+    tiled stage needs of every light before any tile (positions, source ids, the animation's reach) is kept as the
+    lights come, so that no pass over a million lights is made for it (docs/PERFORMANCE.md, "Scale").
+    """
+
+    def __init__(self, batch: int = BATCH, folder: str | os.PathLike | None = None):
+        super().__init__(batch, folder)
+        self._forget()
+
+    def _forget(self) -> None:
+        self._positions = array("d")
+        self.source_ids: list[str] = []
+        self.time_reach = TimeReach()
+
+    def append(self, light: Light) -> None:
+        self._positions.extend(light.position)
+        self.source_ids.append(light.source_id)
+        self.time_reach.add(light)
+        super().append(pack(light))
+
+    @property
+    def positions(self) -> np.ndarray:
+        """(N, 3) float64: each light's ``position`` (a copy)."""
+        return np.array(self._positions, dtype=np.float64).reshape(-1, 3)
+
+    def __iter__(self) -> Iterator[Light]:
+        return map(pickle.loads, self.packed())
+
+    def __getitem__(self, index: int) -> Light:
+        return pickle.loads(self.packed_at(index))
+
+    def packed(self) -> Iterator[bytes]:
+        """Each light's pickle, in order."""
+        return super().__iter__()
+
+    def packed_at(self, index: int) -> bytes:
+        return super().__getitem__(index)
+
+    def clear(self) -> None:
+        super().clear()
+        self._forget()
 
 
 def tiled_group(group) -> TiledGroup:
@@ -136,12 +194,18 @@ TILE_SPOOL_BATCH = 64
 
 def _spooled_group(group: LightGroup) -> TiledGroup:
     """A :class:`TiledGroup` of lights on disk (a :class:`~sedris_light.lightstream.Spool`, as the command line
-    reads them): its positions in one pass; once the tiles are known, a second pass sorts the lights into one
-    spool per tile, so that each tile reads its own lights in order and memory holds a few batches."""
+    reads them): its positions (kept by a :class:`LightSpool`, else in one pass); once the tiles are known, one
+    pass sorts the lights (a LightSpool's as their bytes) into one spool per tile, so that each tile reads its own
+    lights in order and memory holds a few batches."""
     spool = group.lights
-    positions = np.empty((len(spool), 3), dtype=np.float64)
-    for k, light in enumerate(spool):
-        positions[k] = light.position
+    kept = isinstance(spool, LightSpool)
+    if kept:
+        positions, items = spool.positions, spool.packed
+    else:
+        positions = np.empty((len(spool), 3), dtype=np.float64)
+        for k, light in enumerate(spool):
+            positions[k] = light.position
+        items = spool.__iter__
     by_first: dict[int, Spool] = {}
 
     def partition(cells: list[np.ndarray]) -> None:
@@ -152,23 +216,29 @@ def _spooled_group(group: LightGroup) -> TiledGroup:
             spools.append(Spool(batch=TILE_SPOOL_BATCH))
             if len(cell):
                 by_first[int(cell[0])] = spools[-1]
-        for k, light in zip(owner.tolist(), spool):
-            spools[k].append(light)
+        for k, item in zip(owner.tolist(), items()):
+            spools[k].append(item)
 
-    def lights(indices: np.ndarray) -> Iterator[Light]:
+    def held(indices: np.ndarray, packed: bool) -> Iterator:
         if len(indices) == len(spool):
-            yield from spool
+            yield from (spool.packed() if packed else spool)
             return
         own = by_first.pop(int(indices[0]), None) if len(indices) else None
         if own is None or len(own) != len(indices):
-            yield from (spool[int(i)] for i in indices)
+            at = spool.packed_at if packed else spool.__getitem__
+            yield from (at(int(i)) for i in indices)
             return
         try:
-            yield from own
+            yield from (own if packed or not kept else map(pickle.loads, own))
         finally:
             own.close()
 
-    return TiledGroup(group.name, group.srf, positions, lights, group.srf_parameters, partition)
+    if not kept:
+        return TiledGroup(group.name, group.srf, positions, lambda indices: held(indices, False),
+                          group.srf_parameters, partition)
+    return TiledGroup(group.name, group.srf, positions, lambda indices: held(indices, False), group.srf_parameters,
+                      partition, source_ids=spool.source_ids, time_reach=spool.time_reach,
+                      packed_lights=lambda indices: held(indices, True))
 
 
 @dataclass(frozen=True, slots=True)
@@ -340,6 +410,8 @@ class _Job:
     names: list
     indices: list
     samples: dict | None = None
+    #: ``lights`` are each light's pickle (unpickled by the worker), not Light records.
+    packed: bool = False
 
 
 @dataclass(frozen=True)
@@ -382,7 +454,8 @@ def author_tile(context: _Context, job: _Job) -> TileResult:
     points: list[tuple] = []
     radii: list[float] = []
     without = 0
-    lights, names, indices = job.lights, job.names, job.indices
+    lights = [pickle.loads(raw) for raw in job.lights] if job.packed else job.lights
+    names, indices = job.names, job.indices
     chunk_count = -(-len(lights) // LIGHTS_PER_CHUNK)
     for chunk_index in range(chunk_count):
         chunk = Sdf.PrimSpec(tile, chunk_name(chunk_index, chunk_count), Sdf.SpecifierDef, "Xform")
@@ -547,36 +620,39 @@ def write_tiled_stage(groups: Sequence[TiledGroup], target: str | os.PathLike, *
     origins = [stage_frame.origin if stage_frame is not None and g.srf in EARTH_FIXED
                else (stage_origin(g.positions) if g.srf in EARTH_FIXED else (0.0, 0.0, 0.0)) for g in groups]
 
-    # The pass over every light: names, the animation span, the distinct lobes of the IES profiles.
+    # What the whole stage needs of every light: names, the animation's reach, the distinct lobes of the IES
+    # profiles; from what a LightSpool kept as it was read, else in a pass over the group's lights.
     total = sum(len(g) for g in groups)
     names: list[list[str]] = []
     lobes: dict = {}
-    seen = [0]
-
-    def observed() -> Iterator[Light]:
-        for group in groups:
-            claim = UniqueNames().claim
-            group_names: list[str] = []
-            names.append(group_names)
+    reach = TimeReach()
+    seen = 0
+    if progress is not None:
+        progress("preparing", 0, total)
+    for group in groups:
+        claim = UniqueNames().claim
+        kept = group.source_ids is not None and group.time_reach is not None and ies_tolerance is None
+        if kept:
+            group_names = [claim(source_id) for source_id in group.source_ids]
+            reach.changing |= group.time_reach.changing
+            reach.end = max(reach.end, group.time_reach.end)
+            seen += len(group_names)
+        else:
+            group_names = []
             for light in group.lights(np.arange(len(group), dtype=np.int64)):
                 group_names.append(claim(light.source_id))
                 if ies_tolerance is not None and light.lobe is not None and light.source is None:
                     from .ies import ProfileParameters
                     lobes.setdefault(ProfileParameters.of(light), light)
-                seen[0] += 1
-                if progress is not None and seen[0] % LIGHTS_PER_CHUNK == 0:
-                    progress("preparing", seen[0], total)
-                yield light
-            if len(group_names) != len(group):
-                raise ValueError(f"group {group.name!r}: lights() gave {len(group_names)} lights for "
-                                 f"{len(group)} positions")
-
-    if progress is not None:
-        progress("preparing", 0, total)
-    span = animation_span(observed(), time_span) if animation else None
-    if not animation:
-        for _ in observed():
-            pass
+                reach.add(light)
+                seen += 1
+                if progress is not None and seen % LIGHTS_PER_CHUNK == 0:
+                    progress("preparing", seen, total)
+        names.append(group_names)
+        if len(group_names) != len(group):
+            raise ValueError(f"group {group.name!r}: lights() gave {len(group_names)} lights for "
+                             f"{len(group)} positions")
+    span = reach.span(time_span) if animation else None
     if progress is not None:
         progress("preparing", total, total)
 
@@ -682,7 +758,8 @@ def _jobs_of(groups, origins, names, tiles, samples) -> Iterator[tuple[str, byte
     for tile in tiles:
         group = groups[tile.group_index]
         indices = tile.indices
-        lights = list(group.lights(indices))
+        packed = group.packed_lights is not None
+        lights = list(group.packed_lights(indices) if packed else group.lights(indices))
         if len(lights) != len(indices):
             raise ValueError(f"group {group.name!r}: lights() gave {len(lights)} lights for {len(indices)} indices")
         group_names = names[tile.group_index]
@@ -691,7 +768,7 @@ def _jobs_of(groups, origins, names, tiles, samples) -> Iterator[tuple[str, byte
             tile_samples = {k: s for k, i in enumerate(indices.tolist())
                             if (s := mapping.get((tile.group_index, i))) is not None}
         yield tile.name, _Job(tile.group_index, group.srf, origins[tile.group_index], lights,
-                              [group_names[i] for i in indices.tolist()], indices.tolist(), tile_samples)
+                              [group_names[i] for i in indices.tolist()], indices.tolist(), tile_samples, packed)
 
 
 class _LazyJobs(Sequence):
