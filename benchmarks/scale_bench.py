@@ -13,7 +13,8 @@ processes, polled every 20 ms from /proc). Printed, per command and layout:
 
 * ``scale_<command>_memory_per_light``: (peak RSS at the largest size - peak RSS of the same command on a 10-light
   file) / lights, bytes a light (SPEC 7: a small table a light; the target for validate is <= 200 bytes);
-* ``scale_<command>_time_ratio``: CPU time per light at the largest size / at the smallest (bar <= 1.2: linear);
+* ``scale_<command>_time_ratio``: CPU time per light at the largest size / at the smallest (bar <= 1.2: linear),
+  the smallest measured before and after the largest and its faster run kept (the host's speed drifts);
 * ``scale_validate_json_ratio``: validate's CPU time against ``json.loads`` of the same file with the cycle
   collector paused, in a fresh process of the same run (bar <= 3).
 
@@ -230,6 +231,17 @@ def main(argv: list[str] | None = None) -> int:
                     if n == sizes[-1] and layout == "json-top":
                         print(f"scale_validate_json_ratio: {ratio:.3f}")
             small, large = sizes[0], sizes[-1]
+            if len(sizes) > 1:
+                # The host's speed drifts by a quarter within the hour: the smallest size is measured again after
+                # the largest and its faster run counts, so that a slow first run never flatters the ratio.
+                path = generate(folder, small, layout)
+                print(f"{layout} {small:,} lights again", flush=True)
+                for command in commands:
+                    got = run(command_argv(command, path, small, folder, args.jobs))
+                    print(f"  {command:9s} wall {got['wall']:8.1f} s  cpu {got['cpu']:8.1f} s  peak "
+                          f"{got['peak'] / 1e6:8.1f} MB  ({got['cpu'] / small * 1e6:.1f} us a light)", flush=True)
+                    if got["cpu"] < results[command][small]["cpu"]:
+                        results[command][small] = got
             for command in commands:
                 per_small = results[command][small]["cpu"] / small
                 per_large = results[command][large]["cpu"] / large

@@ -39,3 +39,17 @@ def test_the_million_light_areas_run_only_in_a_full_run(monkeypatch):
     ran.clear()
     assert run.main(["--quick", "--only", "tiles"]) == 0
     assert ran == ["tiles"]
+
+
+def test_the_scale_benchmark_runs_and_measures_the_smallest_size_twice(tmp_path, capsys):
+    # The benchmark itself, on a few lights: every figure printed, and the smallest size's faster run counts.
+    import scale_bench
+    assert scale_bench.main(["--sizes", "10,30", "--layouts", "json-top", "--commands", "validate",
+                             "--keep", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert out.count("json-top 10 lights") == 2 and "json-top 10 lights again" in out
+    per_light = [float(line.split("(")[1].split()[0]) for line in out.splitlines() if line.startswith("  validate")]
+    assert len(per_light) == 3      # 10, 30, 10 lights
+    ratio = float(out.split("scale_validate_time_ratio: ")[1].split()[0])
+    assert ratio == pytest.approx(per_light[1] / min(per_light[0], per_light[2]), rel=0.01)
+    assert "scale_validate_memory_per_light: " in out and "scale_validate_json_ratio: " in out
