@@ -31,8 +31,9 @@ is ``/World/<group>/<tile>/<chunk>/<light>`` instead of ``/World/<group>/<chunk>
   types are a tile's own (numbered from 0 in each tile), so a tile's bytes depend on its lights alone.
 - Tiles are authored in this process (``jobs=1``), in worker processes (:mod:`sedris_light.workers`, spawned, so
   that they hold nothing of this process's memory: USD in a forked process keeps what it frees), or on a Dask cluster (``scheduler``). The parent
-  resolves each tile's lights, sends them (pickled field by field) and gets the tile layer's bytes back; at most a
-  few tiles are in flight at a time.
+  resolves each tile's lights, sends them (pickled field by field; the command line's as the pickles its
+  :class:`LightSpool` holds, never unpickled in the parent) and gets the tile layer's bytes back; at most a few
+  tiles are in flight at a time.
 
 Atomicity: a tile file is named by the SHA-256 of its bytes and written to a temporary file renamed into place (an
 existing file with those bytes is left alone); the root is written last, atomically; so a run never changes a file
@@ -233,12 +234,10 @@ def _spooled_group(group: LightGroup) -> TiledGroup:
         finally:
             own.close()
 
-    if not kept:
-        return TiledGroup(group.name, group.srf, positions, lambda indices: held(indices, False),
-                          group.srf_parameters, partition)
     return TiledGroup(group.name, group.srf, positions, lambda indices: held(indices, False), group.srf_parameters,
-                      partition, source_ids=spool.source_ids, time_reach=spool.time_reach,
-                      packed_lights=lambda indices: held(indices, True))
+                      partition, source_ids=spool.source_ids if kept else None,
+                      time_reach=spool.time_reach if kept else None,
+                      packed_lights=(lambda indices: held(indices, True)) if kept else None)
 
 
 @dataclass(frozen=True, slots=True)
