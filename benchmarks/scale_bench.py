@@ -177,6 +177,11 @@ def loads_cpu(path: Path) -> float:
     return float(done.stdout.strip())
 
 
+def show(command: str, got: dict, n: int) -> None:
+    print(f"  {command:9s} wall {got['wall']:8.1f} s  cpu {got['cpu']:8.1f} s  peak "
+          f"{got['peak'] / 1e6:8.1f} MB  ({got['cpu'] / n * 1e6:.1f} us a light)", flush=True)
+
+
 def command_argv(command: str, path: Path, n: int, work: Path, jobs: int | None) -> list[str]:
     stage = work / f"{path.stem}.usdc"
     if command == "validate":
@@ -221,8 +226,7 @@ def main(argv: list[str] | None = None) -> int:
                 for command in commands:
                     got = run(command_argv(command, path, n, folder, args.jobs))
                     results[command][n] = got
-                    print(f"  {command:9s} wall {got['wall']:8.1f} s  cpu {got['cpu']:8.1f} s  peak "
-                          f"{got['peak'] / 1e6:8.1f} MB  ({got['cpu'] / n * 1e6:.1f} us a light)", flush=True)
+                    show(command, got, n)
                 if "validate" in commands and layout.startswith("json"):
                     loads = loads_cpu(path)
                     ratio = results["validate"][n]["cpu"] / loads
@@ -238,8 +242,7 @@ def main(argv: list[str] | None = None) -> int:
                 print(f"{layout} {small:,} lights again", flush=True)
                 for command in commands:
                     got = run(command_argv(command, path, small, folder, args.jobs))
-                    print(f"  {command:9s} wall {got['wall']:8.1f} s  cpu {got['cpu']:8.1f} s  peak "
-                          f"{got['peak'] / 1e6:8.1f} MB  ({got['cpu'] / small * 1e6:.1f} us a light)", flush=True)
+                    show(command, got, small)
                     if got["cpu"] < results[command][small]["cpu"]:
                         results[command][small] = got
             for command in commands:

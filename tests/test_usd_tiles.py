@@ -585,7 +585,7 @@ def test_the_command_line_writes_a_tiled_stage_and_says_so(tmp_path):
 @settings(max_examples=25, deadline=None)
 @given(st.integers(min_value=0, max_value=40), st.integers(min_value=1, max_value=9), st.data())
 def test_a_light_spool_keeps_what_a_pass_over_its_lights_would_find(count, batch, data):
-    from sedris_light.usd.animation import animation_span
+    from sedris_light.usd.animation import TimeReach, animation_span
     lights = data.draw(st.sampled_from([varied_lights, animated_lights]))(count)
     with tiles.LightSpool(batch=batch) as spool:
         for light in lights[: count // 2]:
@@ -601,8 +601,12 @@ def test_a_light_spool_keeps_what_a_pass_over_its_lights_would_find(count, batch
         assert spool.source_ids == [light.source_id for light in lights]
         assert spool.positions.shape == (count, 3)
         assert spool.positions.tolist() == [list(light.position) for light in lights]
+        halves = [TimeReach(), TimeReach()]
+        for k, light in enumerate(lights):
+            halves[k % 2].add(light)
+        halves[0].merge(halves[1])
         for span in (None, (1.0, 4.0)):
-            assert spool.time_reach.span(span) == animation_span(lights, span)
+            assert spool.time_reach.span(span) == animation_span(lights, span) == halves[0].span(span)
 
 
 @pytest.mark.parametrize("spool_class", ["Spool", "LightSpool"])

@@ -217,6 +217,11 @@ class TimeReach:
             self.changing = True
             self.end = max(self.end, delay + period)
 
+    def merge(self, other: "TimeReach") -> None:
+        """Add what ``other`` gathered (as if its lights had been added here)."""
+        self.changing |= other.changing
+        self.end = max(self.end, other.end)
+
     def span(self, time_span: tuple[float, float] | None = None) -> tuple[float, float] | None:
         """:func:`animation_span` of the lights added."""
         if not self.changing or (time_span is None and self.end <= 0.0):

@@ -633,8 +633,7 @@ def write_tiled_stage(groups: Sequence[TiledGroup], target: str | os.PathLike, *
         kept = group.source_ids is not None and group.time_reach is not None and ies_tolerance is None
         if kept:
             group_names = [claim(source_id) for source_id in group.source_ids]
-            reach.changing |= group.time_reach.changing
-            reach.end = max(reach.end, group.time_reach.end)
+            reach.merge(group.time_reach)
             seen += len(group_names)
         else:
             group_names = []
