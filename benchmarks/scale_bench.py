@@ -16,9 +16,12 @@ processes, polled every 20 ms from /proc). Printed, per command and layout:
 * ``scale_<command>_time_ratio``: CPU time per light at the largest size / at the smallest (bar <= 1.2: linear),
   the smallest measured before and after the largest and its faster run kept (the host's speed drifts);
 * ``scale_validate_json_ratio``: validate's CPU time against ``json.loads`` of the same file with the cycle
-  collector paused, in a fresh process of the same run (bar <= 3).
+  collector paused, in a fresh process of the same run (bar <= 3);
+* ``scale_validate_jobs_speedup``: validate's wall time over ``validate --jobs N``'s (N: ``--jobs``, default 2),
+  the same file in the same run (no bar: it is bounded by what two processes get on the host, and JSON with its
+  tables before its lights is the only layout split; the others are checked in one process after a refused try).
 
-The commands: ``validate FILE``; ``evaluate FILE --light <the middle light> --at 0,0`` (one light of the file);
+The commands: ``validate FILE``; ``validate_jobs``: ``validate --jobs N FILE``; ``evaluate FILE --light <the middle light> --at 0,0`` (one light of the file);
 ``convert FILE -o OUT.usdc`` (the default layout and tiling); ``import OUT.usdc -o BACK.json``.
 """
 from __future__ import annotations
@@ -41,7 +44,7 @@ REPO = HERE.parent
 SEED = REPO / "samples" / "pyramid-example-1.json"
 CLI = [sys.executable, "-m", "sedris_light_cli.main"]
 LAYOUTS = ("json-top", "json-container-tables-after", "xml-top", "xml-container-tables-after")
-COMMANDS = ("validate", "evaluate", "convert", "import")
+COMMANDS = ("validate", "validate_jobs", "evaluate", "convert", "import")
 
 
 # -- generating ------------------------------------------------------------------------------------------------------
@@ -178,7 +181,7 @@ def loads_cpu(path: Path) -> float:
 
 
 def show(command: str, got: dict, n: int) -> None:
-    print(f"  {command:9s} wall {got['wall']:8.1f} s  cpu {got['cpu']:8.1f} s  peak "
+    print(f"  {command:13s} wall {got['wall']:8.1f} s  cpu {got['cpu']:8.1f} s  peak "
           f"{got['peak'] / 1e6:8.1f} MB  ({got['cpu'] / n * 1e6:.1f} us a light)", flush=True)
 
 
@@ -186,6 +189,8 @@ def command_argv(command: str, path: Path, n: int, work: Path, jobs: int | None)
     stage = work / f"{path.stem}.usdc"
     if command == "validate":
         return [*CLI, "validate", str(path)]
+    if command == "validate_jobs":
+        return [*CLI, "validate", "--jobs", str(jobs or 2), str(path)]
     if command == "evaluate":
         return [*CLI, "evaluate", str(path), "--light", f"L{n // 2:07d}", "--at", "0,0"]
     if command == "convert":
@@ -200,7 +205,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--sizes", default="100000,1000000", help="light counts, smallest first")
     parser.add_argument("--layouts", default=",".join(LAYOUTS))
     parser.add_argument("--commands", default=",".join(COMMANDS))
-    parser.add_argument("--jobs", type=int, default=None, help="--jobs for convert (default: the command's)")
+    parser.add_argument("--jobs", type=int, default=None,
+                        help="--jobs for convert (default: the command's) and validate_jobs (default 2)")
     parser.add_argument("--keep", type=Path, default=None, help="a folder for the generated files (kept)")
     args = parser.parse_args(argv)
     sizes = [int(s) for s in args.sizes.split(",")]
@@ -234,6 +240,10 @@ def main(argv: list[str] | None = None) -> int:
                           f"{ratio:.2f}", flush=True)
                     if n == sizes[-1] and layout == "json-top":
                         print(f"scale_validate_json_ratio: {ratio:.3f}")
+            for n in sizes if {"validate", "validate_jobs"} <= set(commands) else ():
+                speedup = results["validate"][n]["wall"] / results["validate_jobs"][n]["wall"]
+                tag = "" if layout == "json-top" else f"[{layout}]"
+                print(f"scale_validate_jobs_speedup{tag}[{n}]: {speedup:.2f}", flush=True)
             small, large = sizes[0], sizes[-1]
             if len(sizes) > 1:
                 # The host's speed drifts by a quarter within the hour: the smallest size is measured again after

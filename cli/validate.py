@@ -59,7 +59,8 @@ def scheduler_address(ctx, param, value: str | None) -> str | None:
 @click.option("--format", "output_format", type=click.Choice(list(REPORTERS)), default="text", show_default=True,
               help="text for people, json for pipelines (the shape schemas/report.schema.json describes).")
 @click.option("--jobs", "-j", type=AsciiInt(min=1), default=None, metavar="N",
-              help="Worker processes (default: the CPU count when there are several files).")
+              help="Worker processes (default: the CPU count when there are several files); with one large JSON "
+              "file, N > 1 checks it in N chunks of lights.")
 @click.option("--strict", is_flag=True, help="Warnings fail too.")
 @click.option("--max-issues", type=AsciiInt(min=0), default=None, metavar="N", help="Show at most N issues per file.")
 @click.option("--ignore", multiple=True, callback=split_codes, metavar="CODE[,CODE…]",

@@ -233,6 +233,20 @@ def check_one(item: BatchInput, options: ValidateOptions) -> FileResult:
     return _result(shown(item.path), found.issues, found.errors, found.warnings, found.total, options)
 
 
+def check_one_in_chunks(item: BatchInput, options: ValidateOptions, jobs: int) -> FileResult:
+    """:func:`check_one` of one large JSON file, its lights checked in chunks by ``jobs`` worker processes when
+    that gives the same result (:mod:`sedris_light.chunks`); otherwise (and on any failure) in this process."""
+    from .chunks import validate_file_in_chunks
+    try:
+        found = validate_file_in_chunks(item.path, options.max_bytes, jobs=jobs, limit=options.max_issues,
+                                        accept=_acceptor(options))
+    except Exception:   # the chunks are only a faster way to the one process's result
+        found = None
+    if found is None:
+        return check_one(item, options)
+    return _result(shown(item.path), found.issues, found.errors, found.warnings, found.total, options)
+
+
 def check_stream_input(stream, label: str, encoding: str | None, options: ValidateOptions) -> FileResult:
     """The result for a stream (stdin), read as a stream as :func:`check_one` reads a file."""
     from .api import validate_stream
@@ -300,7 +314,8 @@ def run_batch(items: Sequence[BatchInput], options: ValidateOptions, *, jobs: in
     """Check every input, results in input order whatever the executor.
 
     ``executor``: any concurrent.futures.Executor; otherwise worker processes (:mod:`sedris_light.workers`) are
-    started only when there are several files and ``jobs`` > 1, at most one a file. A worker killed on a file
+    started only when there are several files and ``jobs`` > 1, at most one a file (one file and ``jobs`` > 1:
+    :func:`check_one_in_chunks`). A worker killed on a file
     (the OOM killer) costs only that file, an internal-error issue after it was tried once more; when no process
     can be started the files are checked in this one. ``progress``: called with each result as it arrives (in
     order).
@@ -309,6 +324,9 @@ def run_batch(items: Sequence[BatchInput], options: ValidateOptions, *, jobs: in
     if executor is not None:
         futures = [executor.submit(check_one, item, options) for item in items]
         _collect(report, (f.result() for f in futures), progress)
+        return report
+    if jobs is not None and jobs > 1 and len(items) == 1 and items[0].problem is None:
+        _collect(report, [check_one_in_chunks(items[0], options, jobs)], progress)
         return report
     size = pool_size(jobs, len(items))
     if size <= 1:

@@ -1,0 +1,335 @@
+"""Validating one large JSON transmittal in chunks of lights, in worker processes (``validate --jobs N``).
+
+The file is cut, between two lights of its longest list of lights, into ``N`` byte ranges, without reading it: each
+cut is the first place after an even share of the bytes where the text between two lights recurs (the separator and
+the start of a light, learnt from the first lights of the list). Each worker checks a document of its own: the
+file's bytes before the first light (the *prefix*: header, colour tables, the opened container), then its range,
+then the brackets that close what the prefix opened (the last range runs to the end of the file). Every worker's
+document is checked by the one checker (:func:`~.reading.check_source`), so nothing here decides what is valid.
+
+The result is taken only when it is the issue list the whole file would give, which is provable only for a file
+whose lights are clean. So every worker must find no error and no issue of any light of its range, read in one
+pass, and every worker the same issues (those of the prefix); no id may be used in two ranges. A cut that falls
+inside a light, or inside a string, leaves a document whose brackets do not balance, so its worker finds a syntax
+error and the result is refused. When it is refused, for whatever reason, the file is checked again in one
+process: a file with issues, or with colour tables after its lights (the lights of the first ranges do not see
+them), costs a parallel pass more. A worker stops at the first issue it must not have, so an early issue costs
+little.
+"""
+from __future__ import annotations
+
+import os
+import re
+from dataclasses import dataclass
+from typing import Any, BinaryIO
+
+from .build import _Builder
+from .errors import ReaderSignal, ReadFailure
+from .formats.json_stream import _CLASS_FIRST, JsonStream
+from .formats.text import TextStream
+from .gc_pause import collector_paused
+from .issues import Issue, IssueSink
+
+#: Files smaller than this are checked in one process: the workers' start and the prefix they each check again
+#: are not worth it.
+SPLIT_BYTES = 16 << 20
+#: The lights read before the cuts are made: enough to tell the list of lights from a list of colour tables.
+SURVEY_UNITS = 256
+#: A prefix longer than this (every worker checks it) is not split.
+PREFIX_BYTES = 8 << 20
+#: Issues of the prefix a worker keeps; a prefix with more is not split.
+PREFIX_ISSUES = 1000
+_WINDOW = 1 << 20
+
+
+@dataclass(frozen=True)
+class Plan:
+    """How a file is cut: ``ranges`` of bytes (the last one's end None: to the end of the file), each checked
+    after the file's first ``prefix`` bytes and followed (but the last) by ``closing``. The ranges' lights are
+    items ``first_index``… of the list at ``list_pointer``; the prefix registers ``prefix_ids`` ids."""
+    path: str
+    prefix: int
+    ranges: tuple[tuple[int, int | None], ...]
+    closing: bytes
+    list_pointer: str
+    first_index: int
+    prefix_ids: int
+
+
+@dataclass(frozen=True)
+class Chunk:
+    plan: Plan
+    index: int
+
+
+@dataclass
+class ChunkResult:
+    """What a worker found in its range: ``clean`` (nothing the prefix does not have), the issues (the prefix's),
+    and the ids its range registered."""
+    clean: bool
+    issues: list[Issue]
+    ids: list[str]
+
+
+class _NotClean(Exception):
+    """A worker found what its range must not have: the result will be refused, so it stops."""
+
+
+# -- the plan --------------------------------------------------------------------------------------------------------
+
+class _Survey(_Builder):
+    """The checker over the first units of the file, noting where each is and how many ids came before it."""
+
+    def __init__(self, limit: int):
+        super().__init__(on_node=_discard, nodes_wanted=False)
+        self.limit = limit
+        self.seen: list[tuple[str, tuple[int, int], int]] = []
+
+    def unit(self, raw: Any, pointer: str, depth: int, at_top: bool, span: tuple[int, int] | None = None) -> None:
+        if len(self.seen) >= self.limit:
+            raise _Enough
+        self.seen.append((pointer, span, len(self.ids)))
+        super().unit(raw, pointer, depth, at_top, span)
+
+
+class _Enough(Exception):
+    pass
+
+
+def _discard(node) -> None:
+    pass
+
+
+def plan(path: str | os.PathLike, parts: int, *, min_bytes: int | None = None,
+         survey_units: int | None = None) -> Plan | None:
+    """How to cut the JSON transmittal at ``path`` into ``parts`` ranges of lights, or None when it is not worth
+    it or cannot be done (a small file, few lights, an unusual layout: it is then checked in one process)."""
+    path = os.fspath(path)
+    size = os.path.getsize(path)
+    if parts < 2 or size < (SPLIT_BYTES if min_bytes is None else min_bytes):
+        return None
+    with open(path, "rb") as fh:
+        survey = _Survey(SURVEY_UNITS if survey_units is None else survey_units)
+        text = TextStream(fh)
+        reader = JsonStream(text, survey, None)
+        survey.locate, survey.locate_later = reader.locate, reader.locate_later
+        try:
+            with collector_paused():
+                reader.run()
+            return None   # the whole file was fewer units than the survey
+        except _Enough:
+            pass
+        except (ReadFailure, ReaderSignal):
+            return None
+        list_pointer = survey.seen[-1][0].rpartition("/")[0]
+        units = [(p, span, ids) for p, span, ids in survey.seen if p.rpartition("/")[0] == list_pointer]
+        if len(units) < 2 or not all(p.rpartition("/")[2].isdigit() for p, _, _ in units):
+            return None
+        # The cuts look for the text between the last two lights surveyed; the ranges start at the first light of
+        # the run of lights before it with that text between them and the same opening (a colour table before the
+        # lights, and its own separator, stays in the prefix).
+        def between(a, b) -> str:
+            return text.text(a[1][1], b[1][0])
+
+        def opening_of(unit) -> str:
+            start, end = unit[1]
+            found = _CLASS_FIRST.match(text.text(start, min(end, start + 200)))
+            return found.group(0) if found else "{"
+        separator_text, opening = between(units[-2], units[-1]), opening_of(units[-1])
+        run = len(units) - 1
+        while run > 0 and between(units[run - 1], units[run]) == separator_text \
+                and opening_of(units[run - 1]) == opening:
+            run -= 1
+        first_pointer, (start, _), prefix_ids = units[run]
+        head = text.text(0, start) if start <= PREFIX_BYTES else None
+        if head is None:
+            return None
+        fh.seek(0)
+        prefix = len(head.encode("utf-8")) + (3 if fh.read(3) == b"\xef\xbb\xbf" else 0)
+        if prefix > PREFIX_BYTES:
+            return None
+        separator = separator_text.encode("utf-8")
+        pattern = re.compile(re.escape(separator + opening.encode("utf-8")))
+        starts = [prefix]
+        for k in range(1, parts):
+            found = _next_match(fh, pattern, max(starts[-1] + 1, prefix + (size - prefix) * k // parts))
+            if found is None:
+                break
+            starts.append(found + len(separator))
+    if len(starts) < 2:
+        return None
+    ranges = tuple((s, starts[i + 1] - len(separator)) if i + 1 < len(starts) else (s, None)
+                   for i, s in enumerate(starts))
+    levels = len(list_pointer.split("/")) - 1  # "/objects": one list in one object; each container two more
+    return Plan(path, prefix, ranges, b"]}" * ((levels + 1) // 2), list_pointer,
+                int(first_pointer.rpartition("/")[2]), prefix_ids)
+
+
+def _next_match(fh: BinaryIO, pattern: re.Pattern, offset: int) -> int | None:
+    """Where ``pattern`` is first found at or after ``offset``, or None."""
+    overlap = len(pattern.pattern)
+    while True:
+        fh.seek(offset)
+        window = fh.read(_WINDOW)
+        found = pattern.search(window)
+        if found is not None:
+            return offset + found.start()
+        if len(window) < _WINDOW:
+            return None
+        offset += len(window) - overlap
+
+
+# -- the workers -----------------------------------------------------------------------------------------------------
+
+class _Spliced:
+    """Byte ranges of ``fh`` (a stop of None: to its end), then ``tail``, read as one seekable file."""
+
+    def __init__(self, fh: BinaryIO, ranges, tail: bytes = b""):
+        self.fh = fh
+        end = os.fstat(fh.fileno()).st_size
+        self.parts: list[tuple[int, int, int | None]] = []   # (offset here, length, offset in fh or None: tail)
+        here = 0
+        for start, stop in ranges:
+            length = max(0, (end if stop is None else min(stop, end)) - start)
+            self.parts.append((here, length, start))
+            here += length
+        self.parts.append((here, len(tail), None))
+        self.tail = tail
+        self.size = here + len(tail)
+        self.position = 0
+
+    def read(self, size: int = -1) -> bytes:
+        want = self.size - self.position if size is None or size < 0 else min(size, self.size - self.position)
+        out = []
+        while want > 0:
+            here, length, origin = next(p for p in self.parts if p[0] <= self.position < p[0] + p[1])
+            take = min(want, here + length - self.position)
+            if origin is None:
+                data = self.tail[self.position - here:self.position - here + take]
+            else:
+                self.fh.seek(origin + self.position - here)
+                data = self.fh.read(take)
+                if len(data) < take:   # the file shrank under us: end here
+                    want = 0
+            out.append(data)
+            self.position += len(data)
+            want -= len(data)
+        return b"".join(out)
+
+    def tell(self) -> int:
+        return self.position
+
+    def seek(self, position: int, whence: int = 0) -> int:
+        base = {0: 0, 1: self.position, 2: self.size}[whence]
+        self.position = max(0, base + position)
+        return self.position
+
+    def seekable(self) -> bool:
+        return True
+
+
+class _PrefixOnly(IssueSink):
+    """A worker's issues: it stops at an error or at an issue of a light of its range (the result is then
+    refused whatever else it finds)."""
+
+    def __init__(self, list_pointer: str, first_index: int):
+        super().__init__(PREFIX_ISSUES + 1)
+        self.inside = _inside(list_pointer, first_index)
+
+    def append(self, issue: Issue) -> None:
+        if issue.severity == "error" or self.inside(issue.pointer) or len(self) >= PREFIX_ISSUES:
+            raise _NotClean
+        super().append(issue)
+
+
+def _inside(list_pointer: str, first_index: int):
+    """Whether a pointer is at or below item ``first_index`` or later of the list, or the list itself."""
+    below = list_pointer + "/"
+
+    def inside(pointer: str) -> bool:
+        if pointer == list_pointer:
+            return True
+        if not pointer.startswith(below):
+            return False
+        index = pointer[len(below):].partition("/")[0]
+        return not index.isdigit() or int(index) >= first_index
+    return inside
+
+
+def check_chunk(chunk: Chunk) -> ChunkResult:
+    """Check one range of a plan (in a worker; never raises: anything unexpected refuses the result)."""
+    from .reading import check_source
+    plan_ = chunk.plan
+    start, stop = plan_.ranges[chunk.index]
+    last = stop is None
+    checkers: list = []
+
+    def restart() -> None:
+        raise _NotClean   # a second pass: the ranges' documents are not the file's
+
+    try:
+        with open(plan_.path, "rb") as fh:
+            source = _Spliced(fh, [(0, plan_.prefix), (start, stop)], b"" if last else plan_.closing)
+            checked = check_source(source, "json", on_node=_discard, keep_nodes=False, on_restart=restart,
+                                   issues_factory=lambda: _PrefixOnly(plan_.list_pointer, plan_.first_index),
+                                   on_start=checkers.append)
+    except _NotClean:
+        return ChunkResult(False, [], [])
+    except Exception:   # a bug must not be this file's result: it is checked again in one process
+        return ChunkResult(False, [], [])
+    inside = _inside(plan_.list_pointer, plan_.first_index)
+    if checked.passes != 1 or checked.sink is None or not checkers \
+            or any(i.severity == "error" or inside(i.pointer) for i in checked.issues):
+        return ChunkResult(False, [], [])
+    return ChunkResult(True, checked.issues, list(checkers[-1].ids)[plan_.prefix_ids:])
+
+
+def _died(chunk: Chunk, exitcode: int | None) -> ChunkResult:
+    return ChunkResult(False, [], [])
+
+
+def check_in_chunks(plan_: Plan, jobs: int) -> list[Issue] | None:
+    """Every issue of the planned file, checked range by range in ``jobs`` worker processes, or None when the
+    result is refused (see the module's docstring): the file must then be checked in one process."""
+    from .workers import run_pool
+    chunks = [Chunk(plan_, k) for k in range(len(plan_.ranges))]
+    results = run_pool(chunks, check_chunk, _died, size=jobs)
+    found: list[ChunkResult] = []
+    try:
+        for result in results:
+            if not result.clean or (found and result.issues != found[0].issues):
+                return None   # the workers still running are stopped
+            found.append(result)
+    finally:
+        results.close()
+    # An id used in two ranges is an issue the whole file has and no worker saw.
+    registered = sum(len(r.ids) for r in found)
+    ids: set[str] = set()
+    for result in found:
+        ids.update(result.ids)
+        result.ids = []
+    if len(ids) != registered:
+        return None
+    return found[0].issues
+
+
+def validate_file_in_chunks(path: str | os.PathLike, max_bytes: int, *, jobs: int, limit: int | None = None,
+                            accept=None, min_bytes: int | None = None, survey_units: int | None = None):
+    """:func:`~.api.validate_file` of one large JSON file in ``jobs`` worker processes: its
+    :class:`~.api.Validated`, or None when it must be checked in one process (not JSON, too small to be worth
+    it, an unusual layout, a result refused: see the module's docstring)."""
+    from .api import Validated, _encoding_of
+    from .reading import open_input
+    try:
+        with open_input(path, max_bytes) as source:
+            if _encoding_of(os.fspath(path), source) != "json":
+                return None
+    except ReadFailure:
+        return None
+    planned = plan(path, jobs, min_bytes=min_bytes, survey_units=survey_units)
+    issues = check_in_chunks(planned, jobs) if planned is not None else None
+    if issues is None:
+        return None
+    sink = IssueSink(limit, accept)
+    sink.extend(issues)
+    return Validated(list(sink), sink.counts["error"], sink.counts["warning"], sink.total)
