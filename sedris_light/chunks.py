@@ -4,20 +4,24 @@ The file is cut, between two lights of its longest list of lights, into ``N`` by
 cut is the first place after an even share of the bytes where the text between two lights recurs (the separator and
 the start of a light, learnt from the first lights of the list). Each worker checks a document of its own: the
 file's bytes before the first light (the *prefix*: header, colour tables, the opened container), then its range,
-then the brackets that close what the prefix opened (the last range runs to the end of the file). Every worker's
-document is checked by the one checker (:func:`~.reading.check_source`), so nothing here decides what is valid.
+then the file from the end of its last light on (what closes the list and what follows it: colour tables after a
+container of lights; the last range runs to the end of the file anyway). Tables after the lights in the lights' own
+list are not read so (they would be items of every worker's list): there the ranges are closed by brackets, the
+first ranges' lights miss their tables, and the file is checked in one process. Every worker's document is checked by the one
+checker (:func:`~.reading.check_source`), so nothing here decides what is valid.
 
 The result is taken only when it is the issue list the whole file would give, which is provable only for a file
 whose lights are clean. So every worker must find no error and no issue of any light of its range, read in one
 pass, and every worker the same issues (those of the prefix); no id may be used in two ranges. A cut that falls
-inside a light, or inside a string, leaves a document whose brackets do not balance, so its worker finds a syntax
-error and the result is refused. When it is refused, for whatever reason, the file is checked again in one
-process: a file with issues, or with colour tables after its lights (the lights of the first ranges do not see
-them), costs a parallel pass more. A worker stops at the first issue it must not have, so an early issue costs
-little.
+inside a light or a string, or a last light wrongly found, leaves a document whose brackets do not balance, so its
+worker finds a syntax error and the result is refused. When it is refused, for whatever reason, the file is checked
+again in one process: a file with issues costs a parallel pass more; a worker stops at the first issue it must not
+have, so an early issue costs little.
 """
 from __future__ import annotations
 
+import codecs
+import json
 import os
 import re
 from dataclasses import dataclass
@@ -40,12 +44,16 @@ PREFIX_BYTES = 8 << 20
 #: Issues of the prefix a worker keeps; a prefix with more is not split.
 PREFIX_ISSUES = 1000
 _WINDOW = 1 << 20
+#: How far from its end the file is searched for its last light, and the most text that light may take.
+_TAIL_SEARCH = 64 << 20
+_TAIL_LIGHT = 4 << 20
 
 
 @dataclass(frozen=True)
 class Plan:
     """How a file is cut: ``ranges`` of bytes (the last one's end None: to the end of the file), each checked
-    after the file's first ``prefix`` bytes and followed (but the last) by ``closing``. The ranges' lights are
+    after the file's first ``prefix`` bytes and followed (but the last) by the file from ``tail`` (or, when that is
+    None, by ``closing``, the brackets that close what the prefix opened). The ranges' lights are
     items ``first_index``… of the list at ``list_pointer``; the prefix registers ``prefix_ids`` ids."""
     path: str
     prefix: int
@@ -54,6 +62,9 @@ class Plan:
     list_pointer: str
     first_index: int
     prefix_ids: int
+    #: Where the list's last light ends: the ranges but the last are followed by the file from there (what closes
+    #: the list and follows it, colour tables after the lights included) instead of ``closing``. None: not found.
+    tail: int | None = None
 
 
 @dataclass(frozen=True)
@@ -156,13 +167,14 @@ def plan(path: str | os.PathLike, parts: int, *, min_bytes: int | None = None,
             if found is None:
                 break
             starts.append(found + len(separator))
+        tail = _tail_start(fh, pattern, separator, size, starts[-1])
     if len(starts) < 2:
         return None
     ranges = tuple((s, starts[i + 1] - len(separator)) if i + 1 < len(starts) else (s, None)
                    for i, s in enumerate(starts))
     levels = len(list_pointer.split("/")) - 1  # "/objects": one list in one object; each container two more
     return Plan(path, prefix, ranges, b"]}" * ((levels + 1) // 2), list_pointer,
-                int(first_pointer.rpartition("/")[2]), prefix_ids)
+                int(first_pointer.rpartition("/")[2]), prefix_ids, tail)
 
 
 def _next_match(fh: BinaryIO, pattern: re.Pattern, offset: int) -> int | None:
@@ -177,6 +189,35 @@ def _next_match(fh: BinaryIO, pattern: re.Pattern, offset: int) -> int | None:
         if len(window) < _WINDOW:
             return None
         offset += len(window) - overlap
+
+
+def _tail_start(fh: BinaryIO, pattern: re.Pattern, separator: bytes, size: int, lowest: int) -> int | None:
+    """Where the last light of the list ends (the bytes after it close the list and hold what follows it: colour
+    tables after the lights), found from the end of the file: the last place ``pattern`` matches, the light that
+    starts there decoded, then blanks and the list's ``]``. None when that is not what is found."""
+    overlap = len(pattern.pattern)
+    end = size
+    found = None
+    while found is None and end > max(lowest, size - _TAIL_SEARCH):
+        begin = max(lowest, end - _WINDOW)
+        fh.seek(begin)
+        window = fh.read(end - begin)
+        matches = list(pattern.finditer(window))
+        if matches:
+            found = begin + matches[-1].start() + len(separator)
+        end = begin + overlap if begin > lowest else lowest
+    if found is None:
+        return None
+    fh.seek(found)
+    decoder = codecs.getincrementaldecoder("utf-8")()
+    try:
+        text = decoder.decode(fh.read(_TAIL_LIGHT), final=False)
+        _, stop = json.JSONDecoder().raw_decode(text)
+    except ValueError:   # not JSON there, not UTF-8, or a light larger than the window
+        return None
+    if not text[stop:].lstrip(" \t\r\n").startswith("]"):
+        return None
+    return found + len(text[:stop].encode("utf-8"))
 
 
 # -- the workers -----------------------------------------------------------------------------------------------------
@@ -269,7 +310,12 @@ def check_chunk(chunk: Chunk) -> ChunkResult:
 
     try:
         with open(plan_.path, "rb") as fh:
-            source = _Spliced(fh, [(0, plan_.prefix), (start, stop)], b"" if last else plan_.closing)
+            if last:
+                source = _Spliced(fh, [(0, plan_.prefix), (start, None)])
+            elif plan_.tail is not None:
+                source = _Spliced(fh, [(0, plan_.prefix), (start, stop), (plan_.tail, None)])
+            else:
+                source = _Spliced(fh, [(0, plan_.prefix), (start, stop)], plan_.closing)
             checked = check_source(source, "json", on_node=_discard, keep_nodes=False, on_restart=restart,
                                    issues_factory=lambda: _PrefixOnly(plan_.list_pointer, plan_.first_index),
                                    on_start=checkers.append)
@@ -281,7 +327,11 @@ def check_chunk(chunk: Chunk) -> ChunkResult:
     if checked.passes != 1 or checked.sink is None or not checkers \
             or any(i.severity == "error" or inside(i.pointer) for i in checked.issues):
         return ChunkResult(False, [], [])
-    return ChunkResult(True, checked.issues, list(checkers[-1].ids)[plan_.prefix_ids:])
+    # The ids of this range's lights; the last range also has those after the list (the others read them too).
+    checker = checkers[-1]
+    ids = list(checker.ids.items())[plan_.prefix_ids:]
+    return ChunkResult(True, checked.issues,
+                       [i for i, entry in ids if last or inside(checker._entry(entry)[0])])
 
 
 def _died(chunk: Chunk, exitcode: int | None) -> ChunkResult:

@@ -81,14 +81,34 @@ def test_a_clean_file_is_checked_in_chunks_and_gives_one_process_issues(tmp_path
     assert [i.code for i in serial.issues] == (["class-not-modelled"] if container else [])
 
 
-@pytest.mark.parametrize("tables_after", [False, True])
-def test_colour_tables_after_the_lights_are_checked_in_one_process(tmp_path, tables_after):
+@pytest.mark.parametrize("style", ["minified", "pretty", "lines"])
+@pytest.mark.parametrize("container", [False, True])
+def test_colour_tables_after_the_lights_are_read_by_every_worker(tmp_path, style, container):
+    """After a container of lights, the tables are read by every worker; in the lights' own list after them, they
+    would be items of each worker's list (their ids in every range), so the file is left to one process."""
     path = tmp_path / "lights.json"
-    path.write_text(dump(transmittal(300, container=True, tables_after=tables_after), "lines"))
-    chunked, serial = both(path)
+    path.write_text(dump(transmittal(300, container=container, tables_after=True), style))
+    planned = chunks.plan(path, 3, min_bytes=0, survey_units=8)
+    assert (planned.tail is not None) == container
+    if container:
+        assert path.read_bytes()[planned.tail:].lstrip(b" \n").startswith(b"]")
+    chunked, serial = both(path, 3)
     assert serial.errors == 0
-    assert (chunked is None) == tables_after
-    assert chunked is None or chunked == serial
+    assert chunked == (serial if container else None)
+
+
+def test_without_the_end_of_the_last_light_the_ranges_are_closed_by_brackets(tmp_path, monkeypatch):
+    tree = transmittal(300, container=True)
+    path = tmp_path / "lights.json"
+    path.write_text(dump(tree, "lines")[:-2] + "\n" * 10 + "]}")   # blanks before the last bracket: still found
+    assert chunks.plan(path, 2, min_bytes=0, survey_units=8).tail is not None
+    monkeypatch.setattr(chunks, "_TAIL_LIGHT", 500)
+    lights_of(tree)[-1]["components"].append({"class": "Aggregate_Geometry", "components": [{"x": "y" * 1000}]})
+    path.write_text(dump(tree, "lines"))   # the last light is larger than the window it is decoded from
+    planned = chunks.plan(path, 2, min_bytes=0, survey_units=8)
+    assert planned.tail is None and planned.closing == b"]}]}"
+    chunked, serial = both(path)
+    assert chunked == serial   # the tables come first: the brackets close the ranges well enough
 
 
 def _error(light: dict) -> None:
@@ -111,6 +131,8 @@ MUTATIONS = {
     "duplicate id": None,
     "association to a later light": None,
     "cut pattern in a string": None,
+    "lights after the container": None,
+    "a table missing": None,
 }
 
 
@@ -124,6 +146,12 @@ def mutate(tree: dict, how: str, where: float) -> None:
         lights[k]["id"] = lights[len(lights) - 1 - k]["id"] if 2 * k + 1 != len(lights) else "L00000"
     elif how == "association to a later light":
         lights[k]["components"][2]["associations"] = [lights[-1]["id"]]
+    elif how == "lights after the container":   # the last light found from the end is not the list's
+        tree["objects"].extend([_light(100_000 + j) for j in range(3)] + [copy.deepcopy(PALETTE)])
+        tree["objects"][-1]["id"] = "palette-2"
+        lights[k]["id"] = "L100001"
+    elif how == "a table missing":
+        tree["objects"] = [o for o in tree["objects"] if o["class"] != "Colour_Table_Group"]
     elif how == "cut pattern in a string":
         for light in lights[k:]:   # ids that hold what the cuts look for: a cut may fall inside a string
             light["id"] = light["id"] + ',{"id":"Lx\n,{'
@@ -133,11 +161,11 @@ def mutate(tree: dict, how: str, where: float) -> None:
 
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(how=st.sampled_from(sorted(MUTATIONS)), where=st.floats(0, 1), style=st.sampled_from(["minified", "pretty", "lines"]),
-       container=st.booleans(), id_first=st.booleans(), jobs=st.integers(2, 4),
+       container=st.booleans(), tables_after=st.booleans(), id_first=st.booleans(), jobs=st.integers(2, 4),
        limit=st.sampled_from([None, 1]))
 def test_chunks_give_one_process_issues_or_leave_the_file_to_one_process(tmp_path, how, where, style, container,
-                                                                           id_first, jobs, limit):
-    tree = transmittal(120, container=container, id_first=id_first)
+                                                                           tables_after, id_first, jobs, limit):
+    tree = transmittal(120, container=container, tables_after=tables_after, id_first=id_first)
     mutate(tree, how, where)
     path = tmp_path / "lights.json"
     path.write_text(dump(tree, style))
