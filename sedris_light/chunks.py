@@ -4,10 +4,9 @@ The file is cut, between two lights of its longest list of lights, into ``N`` by
 cut is the first place after an even share of the bytes where the text between two lights recurs (the separator and
 the start of a light, learnt from the first lights of the list). Each worker checks a document of its own: the
 file's bytes before the first light (the *prefix*: header, colour tables, the opened container), then its range,
-then the file from the end of its last light on (what closes the list and what follows it: colour tables after a
-container of lights; the last range runs to the end of the file anyway). Tables after the lights in the lights' own
-list are not read so (they would be items of every worker's list): there the ranges are closed by brackets, the
-first ranges' lights miss their tables, and the file is checked in one process. Every worker's document is checked by the one
+then the file from the end of its last light on (what closes the list and what follows it: colour tables after the
+lights, in their list or after their container; the last range runs to the end of the file anyway). The ids of
+what follows the lights are counted once, as the last range's. Every worker's document is checked by the one
 checker (:func:`~.reading.check_source`), so nothing here decides what is valid.
 
 The result is taken only when it is the issue list the whole file would give, which is provable only for a file
@@ -65,6 +64,8 @@ class Plan:
     #: Where the list's last light ends: the ranges but the last are followed by the file from there (what closes
     #: the list and follows it, colour tables after the lights included) instead of ``closing``. None: not found.
     tail: int | None = None
+    #: Characters of the prefix (the checker's offsets count characters).
+    prefix_chars: int = 0
 
 
 @dataclass(frozen=True)
@@ -174,7 +175,7 @@ def plan(path: str | os.PathLike, parts: int, *, min_bytes: int | None = None,
                    for i, s in enumerate(starts))
     levels = len(list_pointer.split("/")) - 1  # "/objects": one list in one object; each container two more
     return Plan(path, prefix, ranges, b"]}" * ((levels + 1) // 2), list_pointer,
-                int(first_pointer.rpartition("/")[2]), prefix_ids, tail)
+                int(first_pointer.rpartition("/")[2]), prefix_ids, tail, len(head))
 
 
 def _next_match(fh: BinaryIO, pattern: re.Pattern, offset: int) -> int | None:
@@ -194,7 +195,8 @@ def _next_match(fh: BinaryIO, pattern: re.Pattern, offset: int) -> int | None:
 def _tail_start(fh: BinaryIO, pattern: re.Pattern, separator: bytes, size: int, lowest: int) -> int | None:
     """Where the last light of the list ends (the bytes after it close the list and hold what follows it: colour
     tables after the lights), found from the end of the file: the last place ``pattern`` matches, the light that
-    starts there decoded, then blanks and the list's ``]``. None when that is not what is found."""
+    starts there decoded, then blanks and the list's ``]`` or the ``,`` of its next item. None when that is not what
+    is found."""
     overlap = len(pattern.pattern)
     end = size
     found = None
@@ -215,7 +217,7 @@ def _tail_start(fh: BinaryIO, pattern: re.Pattern, separator: bytes, size: int, 
         _, stop = json.JSONDecoder().raw_decode(text)
     except ValueError:   # not JSON there, not UTF-8, or a light larger than the window
         return None
-    if not text[stop:].lstrip(" \t\r\n").startswith("]"):
+    if not text[stop:].lstrip(" \t\r\n")[:1] in ("]", ","):
         return None
     return found + len(text[:stop].encode("utf-8"))
 
@@ -304,9 +306,24 @@ def check_chunk(chunk: Chunk) -> ChunkResult:
     start, stop = plan_.ranges[chunk.index]
     last = stop is None
     checkers: list = []
+    tail_ids: list[int] = []   # how many ids the checker had when it reached the tail
 
     def restart() -> None:
         raise _NotClean   # a second pass: the ranges' documents are not the file's
+
+    def on_start(checker) -> None:
+        checkers.append(checker)
+        if last or plan_.tail is None:
+            return
+        unit = checker.unit
+        tail_at = plan_.prefix_chars + _characters(plan_.path, start, stop)
+
+        # The tail's objects (tables after the lights) are every range's: their ids are the last range's to count.
+        def unit_marking_the_tail(raw, pointer, depth, at_top, span=None):
+            if not tail_ids and span is not None and span[0] >= tail_at:
+                tail_ids.append(len(checker.ids))
+            unit(raw, pointer, depth, at_top, span)
+        checker.unit = unit_marking_the_tail
 
     try:
         with open(plan_.path, "rb") as fh:
@@ -318,7 +335,7 @@ def check_chunk(chunk: Chunk) -> ChunkResult:
                 source = _Spliced(fh, [(0, plan_.prefix), (start, stop)], plan_.closing)
             checked = check_source(source, "json", on_node=_discard, keep_nodes=False, on_restart=restart,
                                    issues_factory=lambda: _PrefixOnly(plan_.list_pointer, plan_.first_index),
-                                   on_start=checkers.append)
+                                   on_start=on_start)
     except _NotClean:
         return ChunkResult(False, [], [])
     except Exception:   # a bug must not be this file's result: it is checked again in one process
@@ -327,11 +344,27 @@ def check_chunk(chunk: Chunk) -> ChunkResult:
     if checked.passes != 1 or checked.sink is None or not checkers \
             or any(i.severity == "error" or inside(i.pointer) for i in checked.issues):
         return ChunkResult(False, [], [])
-    # The ids of this range's lights; the last range also has those after the list (the others read them too).
-    checker = checkers[-1]
-    ids = list(checker.ids.items())[plan_.prefix_ids:]
-    return ChunkResult(True, checked.issues,
-                       [i for i, entry in ids if last or inside(checker._entry(entry)[0])])
+    # The ids of this range's lights; the last range's also those after them (the others read them too).
+    ids = list(checkers[-1].ids)
+    return ChunkResult(True, checked.issues, ids[plan_.prefix_ids:tail_ids[0] if tail_ids else len(ids)])
+
+
+_CONTINUATION_BYTES = bytes(range(0x80, 0xC0))
+
+
+def _characters(path: str, start: int, stop: int) -> int:
+    """The characters of a range of a UTF-8 file (its bytes but those that continue a character)."""
+    count = 0
+    with open(path, "rb") as fh:
+        fh.seek(start)
+        left = stop - start
+        while left > 0:
+            block = fh.read(min(left, 4 * _WINDOW))
+            if not block:
+                break
+            left -= len(block)
+            count += len(block.translate(None, _CONTINUATION_BYTES))
+    return count
 
 
 def _died(chunk: Chunk, exitcode: int | None) -> ChunkResult:

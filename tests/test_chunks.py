@@ -49,11 +49,11 @@ def lights_of(tree: dict) -> list:
 
 def dump(tree: dict, style: str) -> str:
     if style == "minified":
-        return json.dumps(tree, separators=(",", ":"))
+        return json.dumps(tree, separators=(",", ":"), ensure_ascii=False)
     if style == "pretty":
-        return json.dumps(tree, indent=2)
+        return json.dumps(tree, indent=2, ensure_ascii=False)
     # one light a line, the comma leading the next (as the scale benchmark writes them)
-    text = json.dumps(tree, separators=(",", ":"))
+    text = json.dumps(tree, separators=(",", ":"), ensure_ascii=False)
     return text.replace(',{"class":"Point"', '\n,{"class":"Point"')
 
 
@@ -84,17 +84,25 @@ def test_a_clean_file_is_checked_in_chunks_and_gives_one_process_issues(tmp_path
 @pytest.mark.parametrize("style", ["minified", "pretty", "lines"])
 @pytest.mark.parametrize("container", [False, True])
 def test_colour_tables_after_the_lights_are_read_by_every_worker(tmp_path, style, container):
-    """After a container of lights, the tables are read by every worker; in the lights' own list after them, they
-    would be items of each worker's list (their ids in every range), so the file is left to one process."""
     path = tmp_path / "lights.json"
     path.write_text(dump(transmittal(300, container=container, tables_after=True), style))
     planned = chunks.plan(path, 3, min_bytes=0, survey_units=8)
-    assert (planned.tail is not None) == container
-    if container:
-        assert path.read_bytes()[planned.tail:].lstrip(b" \n").startswith(b"]")
+    assert path.read_bytes()[planned.tail:].lstrip(b" \n")[:1] == (b"]" if container else b",")
     chunked, serial = both(path, 3)
     assert serial.errors == 0
-    assert chunked == (serial if container else None)
+    assert chunked == serial
+
+
+def test_an_id_of_a_light_reused_by_a_table_after_the_lights_is_one_process_duplicate(tmp_path):
+    tree = transmittal(300, tables_after=True)
+    tree["objects"][-1]["id"] = lights_of(tree)[10]["id"]   # the table takes the id of a light of the first range
+    for light in lights_of(tree):
+        light["components"][2]["associations"] = [lights_of(tree)[10]["id"]]
+    path = tmp_path / "lights.json"
+    path.write_text(dump(tree, "lines"))
+    chunked, serial = both(path, 3)
+    assert "id-duplicate" in [i.code for i in serial.issues]
+    assert chunked is None
 
 
 def test_without_the_end_of_the_last_light_the_ranges_are_closed_by_brackets(tmp_path, monkeypatch):
@@ -245,4 +253,26 @@ def test_a_cut_inside_a_string_is_refused(tmp_path):
     assert inside, "the cuts should have fallen inside an id"
     chunked, serial = both(path, 3)
     assert serial.total == 0
+    assert chunked is None
+
+
+@pytest.mark.parametrize("letter", ["L", "Ł"])   # the tail is found by characters, the cuts by bytes
+def test_the_ids_of_a_range_end_where_the_tables_after_it_begin(tmp_path, letter):
+    tree = transmittal(300, tables_after=True)
+    for light in lights_of(tree):
+        light["id"] = light["id"].replace("L", letter)
+    path = tmp_path / "lights.json"
+    path.write_text(dump(tree, "lines"), encoding="utf-8")
+    planned = chunks.plan(path, 2, min_bytes=0, survey_units=8)
+    first = chunks.check_chunk(chunks.Chunk(planned, 0))
+    last = chunks.check_chunk(chunks.Chunk(planned, 1))
+    ids = [light["id"] for light in lights_of(tree)]
+    assert first.clean and last.clean
+    assert first.ids == ids[:len(first.ids)]                # every light of the first range, no table
+    assert last.ids == ids[len(first.ids):] + ["palette"]   # the rest, and the table once
+    # the first range's last light and the second range's first share an id: one process's duplicate
+    lights_of(tree)[len(first.ids)]["id"] = ids[len(first.ids) - 1]
+    path.write_text(dump(tree, "lines"), encoding="utf-8")
+    chunked, serial = both(path)
+    assert [i.code for i in serial.issues] == ["id-duplicate"]
     assert chunked is None
