@@ -18,10 +18,11 @@ processes, polled every 20 ms from /proc). Printed, per command and layout:
 * ``scale_validate_json_ratio``: validate's CPU time against ``json.loads`` of the same file with the cycle
   collector paused, in a fresh process of the same run (bar <= 3);
 * ``scale_validate_jobs_speedup``: validate's wall time over ``validate --jobs N``'s (N: ``--jobs``, default 2),
-  the same file in the same run (no bar: it is bounded by what two processes get on the host, and JSON with its
-  tables before its lights is the only layout split; the others are checked in one process after a refused try).
+  the same file in the same run (no bar: it is bounded by what two processes get on the host; the JSON layouts
+  are split, XML is checked in one process).
 
-The commands: ``validate FILE``; ``validate_jobs``: ``validate --jobs N FILE``; ``evaluate FILE --light <the middle light> --at 0,0`` (one light of the file);
+The commands: ``validate FILE``; ``validate_jobs``: ``validate --jobs N FILE``; ``evaluate FILE --light <the middle
+light> --at 0,0`` (one light of the file);
 ``convert FILE -o OUT.usdc`` (the default layout and tiling); ``import OUT.usdc -o BACK.json``.
 """
 from __future__ import annotations
