@@ -32,6 +32,7 @@ from .formats.json_stream import _CLASS_FIRST, JsonStream
 from .formats.text import TextStream
 from .gc_pause import collector_paused
 from .issues import Issue, IssueSink
+from .reading import _discard, check_source
 
 #: Files smaller than this are checked in one process: the workers' start and the prefix they each check again
 #: are not worth it.
@@ -105,10 +106,6 @@ class _Survey(_Builder):
 
 
 class _Enough(Exception):
-    pass
-
-
-def _discard(node) -> None:
     pass
 
 
@@ -272,40 +269,42 @@ class _Spliced:
 
 
 class _PrefixOnly(IssueSink):
-    """A worker's issues: it stops at an error or at an issue of a light of its range (the result is then
-    refused whatever else it finds)."""
+    """A worker's issues: it stops at the first one that refuses the result (:func:`_refusing`)."""
 
-    def __init__(self, list_pointer: str, first_index: int):
+    def __init__(self, refuses):
         super().__init__(PREFIX_ISSUES + 1)
-        self.inside = _inside(list_pointer, first_index)
+        self.refuses = refuses
 
     def append(self, issue: Issue) -> None:
-        if issue.severity == "error" or self.inside(issue.pointer) or len(self) >= PREFIX_ISSUES:
+        if self.refuses(issue) or len(self) >= PREFIX_ISSUES:
             raise _NotClean
         super().append(issue)
 
 
-def _inside(list_pointer: str, first_index: int):
-    """Whether a pointer is at or below item ``first_index`` or later of the list, or the list itself."""
+def _refusing(plan_: Plan):
+    """Whether an issue refuses the result: an error, or an issue of the list itself or of a light of the ranges
+    (at or below item ``first_index`` or later)."""
+    list_pointer, first_index = plan_.list_pointer, plan_.first_index
     below = list_pointer + "/"
 
-    def inside(pointer: str) -> bool:
-        if pointer == list_pointer:
+    def refuses(issue: Issue) -> bool:
+        pointer = issue.pointer
+        if issue.severity == "error" or pointer == list_pointer:
             return True
         if not pointer.startswith(below):
             return False
         index = pointer[len(below):].partition("/")[0]
         return not index.isdigit() or int(index) >= first_index
-    return inside
+    return refuses
 
 
 def check_chunk(chunk: Chunk) -> ChunkResult:
     """Check one range of a plan (in a worker; never raises: anything unexpected refuses the result)."""
-    from .reading import check_source
     plan_ = chunk.plan
     start, stop = plan_.ranges[chunk.index]
     last = stop is None
     checkers: list = []
+    refuses = _refusing(plan_)
     tail_ids: list[int] = []   # how many ids the checker had when it reached the tail
 
     def restart() -> None:
@@ -334,15 +333,14 @@ def check_chunk(chunk: Chunk) -> ChunkResult:
             else:
                 source = _Spliced(fh, [(0, plan_.prefix), (start, stop)], plan_.closing)
             checked = check_source(source, "json", on_node=_discard, keep_nodes=False, on_restart=restart,
-                                   issues_factory=lambda: _PrefixOnly(plan_.list_pointer, plan_.first_index),
+                                   issues_factory=lambda: _PrefixOnly(refuses),
                                    on_start=on_start)
     except _NotClean:
         return ChunkResult(False, [], [])
     except Exception:   # a bug must not be this file's result: it is checked again in one process
         return ChunkResult(False, [], [])
-    inside = _inside(plan_.list_pointer, plan_.first_index)
-    if checked.passes != 1 or checked.sink is None or not checkers \
-            or any(i.severity == "error" or inside(i.pointer) for i in checked.issues):
+    # The reader's own issues (before and after the checker's) did not go through the sink.
+    if checked.passes != 1 or checked.sink is None or not checkers or any(map(refuses, checked.issues)):
         return ChunkResult(False, [], [])
     # The ids of this range's lights; the last range's also those after them (the others read them too).
     ids = list(checkers[-1].ids)
