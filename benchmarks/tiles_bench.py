@@ -11,6 +11,9 @@ Prints ``name: value`` lines, among them (SPEC 7's bars, at 1,000,000 lights, in
   conversion of the same lights (wall time, same run); ``tiled_convert_time_ratio_jobs1`` the same with one job;
 - ``tiled_peak_process_mb`` [<= 1536]: the largest resident set of any process of the tiled conversion (the
   parent, the fork server, each worker); ``tiled_peak_all_mb``: of all of them together, sampled;
+- ``tiled_worker_parallel_speedup_before``/``_after``: what two processes give on this host for a tile's
+  authoring (one tile alone, then two at once, as ``host_bench.py`` does with a loop; 2.0 on two free cores),
+  measured before the conversions and after the openings: ``--jobs 2`` cannot beat ``--jobs 1`` by more;
 - ``tiled_open_root_ratio`` [<= 0.01]: ``Usd.Stage.Open`` of the root with payloads unloaded and a traversal,
   against opening the single layer and traversing its lights; ``tiled_open_tile_ratio``: the root and one tile
   loaded; ``tiled_open_all_ratio`` [<= 1.0]: the root with every payload loaded and every light traversed.
@@ -209,12 +212,46 @@ def _best(runs: list[dict]) -> dict:
     return best
 
 
+_TILE_JOB = None
+
+
+def _author_a_tile(tile_size: int) -> float:
+    """Author one tile of ``tile_size`` lights in this process (a worker of the pool below); its wall time."""
+    global _TILE_JOB
+    from sedris_light.usd import tiles
+    if _TILE_JOB is None or len(_TILE_JOB[1].lights) != tile_size:
+        lights = build_lights(tile_size)
+        context = tiles._Context(".usdc", "compact", "bench", None, None, False, False, {}, None)
+        _TILE_JOB = (context, tiles._Job(0, LSR, (0.0, 0.0, 0.0), lights, [f"L{i}" for i in range(tile_size)],
+                                         list(range(tile_size))))
+    start = time.perf_counter()
+    tiles.author_tile(*_TILE_JOB)
+    return time.perf_counter() - start
+
+
+def worker_parallel_speedup(tile_size: int, repeat: int = 3) -> float:
+    """What two processes give on this host for the tiled conversion's own work (host_bench's measure with a tile's
+    authoring instead of a loop): one tile alone, then one in each of two processes at once; 2.0 on two free
+    cores, best of ``repeat``. A tiled conversion with two jobs can be no faster than its one-job CPU time over this."""
+    import multiprocessing
+    alone = pair = float("inf")
+    with multiprocessing.get_context("spawn").Pool(2) as pool:
+        pool.map(_author_a_tile, [tile_size, tile_size], chunksize=1)  # lights built, USD loaded, before any clock
+        for _ in range(repeat):
+            alone = min(alone, pool.apply(_author_a_tile, (tile_size,)))
+            start = time.perf_counter()
+            pool.map(_author_a_tile, [tile_size, tile_size], chunksize=1)
+            pair = min(pair, time.perf_counter() - start)
+    return 2 * alone / pair
+
+
 def measure(count: int, tile_size: int, repeat: int = 1, open_repeat: int = 3) -> dict:
     with tempfile.TemporaryDirectory(prefix="tiles-bench-") as folder:
         folder = Path(folder)
         single = folder / "single.usdc"
         figures = {"lights": count, "tile_size": tile_size, "host": host(),
                    "load_average_before": " ".join(f"{v:.2f}" for v in os.getloadavg())}
+        figures["tiled_worker_parallel_speedup_before"] = round(worker_parallel_speedup(tile_size), 2)
         runs: dict[str, list] = {"single": [], "tiled_jobs1": [], "tiled_jobs2": []}
         for k in range(repeat):  # the sides in turn, each into a fresh target (every tile written every time)
             runs["single"].append(run_side("single", count, single))
@@ -233,6 +270,7 @@ def measure(count: int, tile_size: int, repeat: int = 1, open_repeat: int = 3) -
         figures["open_all_all_runs_s"] = [round(r["seconds"], 3) for r in opens["open_all"]]
         opens = {kind: _best(r) for kind, r in opens.items()}
         figures["load_average_after"] = " ".join(f"{v:.2f}" for v in os.getloadavg())
+        figures["tiled_worker_parallel_speedup_after"] = round(worker_parallel_speedup(tile_size), 2)
     s, t1, t2 = runs["single"], runs["tiled_jobs1"], runs["tiled_jobs2"]
     figures.update({
         "single_seconds": round(s["seconds"], 2), "single_cpu_seconds": round(s["cpu_seconds"], 2),
