@@ -216,6 +216,10 @@ class _Builder:
     point_memo: dict = field(default_factory=dict)
     #: Association issues reported so far (to tell a Point whose associations all resolved cleanly).
     _reported: int = 0
+    #: (the node of the last Point the memo gave or kept, the memo's node it was made from): the Points made from one
+    #: memo node differ in their id and location only, so a consumer may reuse what it derived from an earlier one
+    #: (:mod:`~sedris_light.lightstream` resolves their light once). A consumer checks that the first is its node.
+    last_memoised: tuple | None = None
 
     def add(self, code: str, message: str, pointer: str) -> None:
         if self._recording:
@@ -430,6 +434,7 @@ class _Builder:
             values = again.__dict__
             values["components"] = [location_node, *values["components"][1:]]
             values["id"] = ident
+            self.last_memoised = (again, node)
             return again
         impure, members, pending, reported = self._impure, self.members, len(self.pending), self._reported
         self._recording.append([])
@@ -452,6 +457,7 @@ class _Builder:
                 tuple((c, m, p[cut:]) for c, m, p in issues if p != where and not p.startswith(where + "/")),
                 tuple((p[cut:], a, m, f) for p, a, m, f in requests),
                 self.members - members - len(location) - len(loc_fields), _pointer_plan(node), pointer)
+            self.last_memoised = (node, node)
         if not ok:
             return None
         return node

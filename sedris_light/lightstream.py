@@ -23,12 +23,14 @@ from typing import Any, BinaryIO, Callable, Container, Iterator
 from .lights import pickler
 from .model import ColourIndex, ColourTableGroup, GEOGRAPHIC_SRFS, LIGHT_SOURCES
 from .reading import Checked, check_source
-from .resolve import _point_light, _source_light, frame_of, to_earth
+from .resolve import _point_light, _source_light, frame_of, relocated, to_earth
 
 #: Lights resolved and converted together (a geographic SRF's conversion is one call a batch).
 BATCH = 1024
 #: How many ids a message about a missing one lists.
 LISTED_IDS = 10
+#: Memo nodes whose light a pass keeps (the checker's memo of Points holds at most build.MEMO_ENTRIES).
+RESOLVED_KEPT = 4096
 
 
 @dataclass
@@ -55,6 +57,10 @@ class _Lights:
         self.smallest: list[str] = []      # a max-heap (negated) of the LISTED_IDS smallest ids
         self.deferred = False              # a light needed a table not seen yet
         self.builder = None
+        #: The checker that makes the nodes this consumer is given: the builder, or a second pass's own.
+        self.maker = None
+        #: id of a memo node -> (that node, the light resolved from a Point made from it); with this pass's tables.
+        self.resolved: dict[int, tuple] = {}
 
     def node(self, node) -> None:
         cls = node.drm_class
@@ -81,12 +87,27 @@ class _Lights:
                         return
                     if colour.fields.index > group.fields.table_size:
                         return   # the checker says colour-index-range: the file has no lights to give
-            light = _point_light(node, self.groups)
+            light = self._resolved(node)
         else:
             light = _source_light(node)
         self.batch.append(light)
         if len(self.batch) >= BATCH:
             self.flush()
+
+    def _resolved(self, node):
+        """The Point's light, resolved once per memo node of the checker (see ``_Builder.last_memoised``)."""
+        memoised = getattr(self.maker, "last_memoised", None)   # (the whole-file reader's has none)
+        if memoised is None or memoised[0] is not node:
+            return _point_light(node, self.groups)
+        source = memoised[1]
+        held = self.resolved.get(id(source))
+        if held is not None and held[0] is source:   # the source itself is held, so its id is not another's
+            return relocated(held[1], node)
+        light = _point_light(node, self.groups)
+        if len(self.resolved) >= RESOLVED_KEPT:
+            self.resolved.clear()
+        self.resolved[id(source)] = (source, light)
+        return light
 
     def _remember(self, key: str) -> None:
         smallest = self.smallest
@@ -140,9 +161,13 @@ def stream_lights(source: BinaryIO, encoding: str, on_light: Callable[[Any], Non
         second[0].builder = builder if builder is not None else consumer.builder
         return second[0].node
 
+    def told(builder) -> None:   # the second pass's checker, which makes the nodes the second consumer is given
+        for later in second:
+            later.maker = builder
+
     checked = check_source(source, encoding, on_node=consumer.node, on_restart=lambda: _restart(consumer, on_restart),
                            issues_factory=issues_factory, on_start=_attach(consumer), on_node_again=again,
-                           wanted_again=ids)
+                           wanted_again=ids, on_start_again=told)
     consumer.flush()
     if second:
         second[0].flush()
@@ -153,7 +178,7 @@ def stream_lights(source: BinaryIO, encoding: str, on_light: Callable[[Any], Non
 
 def _attach(consumer: _Lights):
     def start(builder) -> None:
-        consumer.builder = builder
+        consumer.builder = consumer.maker = builder
     return start
 
 
@@ -164,6 +189,7 @@ def _restart(consumer: _Lights, on_restart) -> None:
     consumer.smallest.clear()
     consumer.deferred = False
     consumer.groups.clear()
+    consumer.resolved.clear()
     if on_restart is not None:
         on_restart()
 

@@ -65,7 +65,8 @@ def check_source(source: BinaryIO, encoding: str, *, on_node: Callable[[Any], No
                  issues_factory: Callable[[], list] | None = None,
                  on_start: Callable[[Any], None] | None = None,
                  on_node_again: Callable[[Any], Callable[[Any], None] | None] | None = None,
-                 keep_nodes: bool = True, wanted_again: Container[str] | None = None) -> Checked:
+                 keep_nodes: bool = True, wanted_again: Container[str] | None = None,
+                 on_start_again: Callable[[Any], None] | None = None) -> Checked:
     """Check the transmittal in the seekable binary ``source`` (read from where it stands), in ``encoding``
     (``json`` or ``xml``). ``on_node`` takes each valid top-level node as it is made (else they are kept in
     ``Checked.nodes``); ``issues_factory`` makes the :class:`~.issues.IssueSink` the checker's issues go to (a
@@ -75,7 +76,8 @@ def check_source(source: BinaryIO, encoding: str, *, on_node: Callable[[Any], No
     source is read again, if the associations did not need it already), or None. ``keep_nodes`` False: the nodes
     ``on_node`` is given are not used (validate), so that a Point the checker has seen before need not be built.
     ``wanted_again``: the ids (or pointers) of the only lights ``on_node_again``'s consumer wants; a second pass
-    whose issues count for nothing then passes over the others unchecked."""
+    whose issues count for nothing then passes over the others unchecked. ``on_start_again`` is told of that
+    second pass's checker before it reads."""
     start = source.tell()
     facts = None
     passes = 0
@@ -111,7 +113,7 @@ def check_source(source: BinaryIO, encoding: str, *, on_node: Callable[[Any], No
         if builder.forward or again is not None:
             passes += 1
             source.seek(start)
-            _read_again(source, encoding, builder, facts, again, chunk_size, wanted_again)
+            _read_again(source, encoding, builder, facts, again, chunk_size, wanted_again, on_start_again)
         first, last = reader.first_issues(), reader.last_issues()
         ok = not (builder.issues.any_error or any(i.severity == "error" for i in first + last))
         issues = reader.finish_positions(first + list(builder.issues) + last)
@@ -121,7 +123,7 @@ def check_source(source: BinaryIO, encoding: str, *, on_node: Callable[[Any], No
 
 
 def _read_again(source: BinaryIO, encoding: str, first: _Builder, facts, on_node, chunk_size: int,
-                wanted: Container[str] | None = None) -> None:
+                wanted: Container[str] | None = None, on_start=None) -> None:
     """The second pass: a checker that resolves each association against ``first``'s tables as it reads, its
     issues going to ``first``'s (when ``first`` left them to it); nothing else of it counts. Its valid top-level
     nodes go to ``on_node``, when given."""
@@ -136,6 +138,8 @@ def _read_again(source: BinaryIO, encoding: str, first: _Builder, facts, on_node
     reader = _reader(encoding, TextStream(source, chunk_size), builder, facts, reader_checks=False)
     builder.locate = reader.locate
     builder.locate_later = reader.locate_later
+    if on_start is not None:
+        on_start(builder)
     with collector_paused():
         reader.run()
 

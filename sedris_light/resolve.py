@@ -91,6 +91,16 @@ def _point_light(point, groups) -> Light | None:
     )
 
 
+def relocated(light: Light, point) -> Light:
+    """The light of ``point`` when it is, but for its id and its location, the Point that ``light`` was resolved
+    from (the checker's memo of Points says so): ``light`` with ``point``'s id, pointer and position. A database's
+    lights differ in little else, and this costs a fifth of resolving the Point again."""
+    values = list(_LIGHT_FIELDS(light))
+    values[_ID], values[_POINTER] = point.id, point.pointer
+    values[_POSITION] = tuple(point.location.fields.coordinates)
+    return Light(*values)
+
+
 def _source_light(source) -> Light:
     f = source.fields
     ambient = colour_data_rgb(source.component(AmbientColour).fields)
@@ -152,8 +162,8 @@ def to_earth(lights: list[Light], frame) -> list[Light]:
 # A light's fields in order (a record is rebuilt from them: dataclasses.replace costs twice as much a light).
 _LIGHT_NAMES = tuple(f.name for f in fields(Light))
 _LIGHT_FIELDS = field_values(Light)
-_POSITION, _LOCATION_AS_READ, _LOBE, _MOVING, _SOURCE = (
-    _LIGHT_NAMES.index(name) for name in ("position", "location_as_read", "lobe", "moving", "source"))
+_ID, _POINTER, _POSITION, _LOCATION_AS_READ, _LOBE, _MOVING, _SOURCE = (
+    _LIGHT_NAMES.index(name) for name in ("id", "pointer", "position", "location_as_read", "lobe", "moving", "source"))
 
 
 class _Turned:

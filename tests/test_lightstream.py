@@ -297,3 +297,31 @@ def test_the_compact_table_of_pending_associations_says_what_a_second_pass_says(
     again = check_source(io.BytesIO(data), encoding, on_node=lambda node: None)
     assert again.passes == 2
     assert [i.to_dict() for i in kept.issues] == [i.to_dict() for i in again.issues]
+
+
+@pytest.mark.parametrize("path", sample_files(), ids=lambda p: p.name)
+@pytest.mark.parametrize("layout", [None, tables_after, in_container], ids=["as-given", "tables-after", "container"])
+def test_a_light_resolved_once_per_memoised_point_is_the_light_resolving_it_gives(path, layout, monkeypatch):
+    """Points that the checker's memo makes from one node (all but their id and location alike) are resolved once
+    and relocated: the lights are those of a checker that memoises nothing (which resolves every Point), in every
+    SRF (a geographic one's vectors are turned at each light's own location afterwards) and in a second pass."""
+    from sedris_light import lightstream
+    encoding = path.suffix[1:]
+    data = path.read_bytes()
+    if layout is not None:
+        if encoding == "json":
+            data = json.dumps(layout(json.loads(data))).encode()
+        else:
+            data = xml_format.write(layout(xml_format.read(data).tree))
+    resolved = []
+    real = lightstream._point_light
+    monkeypatch.setattr(lightstream, "_point_light", lambda node, groups: resolved.append(1) or real(node, groups))
+    result, lights, _ = streamed(data, encoding)
+    assert result.checked.ok
+    monkeypatch.setattr(build, "MEMO_ENTRIES", 0)
+    resolved_before = len(resolved)
+    _, fresh, _ = streamed(data, encoding)
+    assert len(resolved) - resolved_before >= sum(1 for light in fresh if light.source is None)  # every one
+    assert lights == fresh
+    if path.name in ("runway.json", "runway.xml"):   # lights of a few kinds each (UTM: vectors by place)
+        assert resolved_before < len(lights) / 5
