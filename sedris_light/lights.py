@@ -13,6 +13,7 @@ from __future__ import annotations
 import copyreg
 import dataclasses
 import io
+import marshal
 import operator
 import pickle
 from dataclasses import dataclass
@@ -188,3 +189,49 @@ def pack(obj: Any) -> bytes:
     buffer = io.BytesIO()
     pickler(buffer).dump(obj)
     return buffer.getvalue()
+
+
+# -- one light record as bytes ---------------------------------------------------------------------------------------
+
+_AS_FIELDS, _AS_PICKLE = b"m", b"p"
+_LIGHT_VALUES = field_values(Light)
+#: The Light fields that hold a record (or None), by position: each travels as the tuple of its own fields.
+_RECORD_FIELDS = tuple((index, cls, field_values(cls)) for index, (name, cls) in enumerate(
+    (f.name, {"primary": LightColour, "secondary": LightColour, "lobe": Lobe, "flashing": Flashing,
+              "strobing": Strobing, "moving": Moving, "source": Source}.get(f.name))
+    for f in dataclasses.fields(Light)) if cls is not None)
+
+
+def encode_light(light: Light) -> bytes:
+    """One light record as bytes (:func:`decode_light` makes it again, equal): its fields in order, nested records as
+    tuples of theirs, marshalled; a record marshal cannot hold as it is (a value of another type than the plain
+    ones, such as a numpy float) is pickled instead. Between processes of this program only, as a pickle is, never
+    for files from elsewhere. Half the time of pickling the record, and less to read back (a tile's lights go to
+    a worker this way, and the command line's spool keeps them so)."""
+    try:
+        values = list(_LIGHT_VALUES(light))
+        for index, _, record in _RECORD_FIELDS:
+            value = values[index]
+            if value is not None:
+                values[index] = record(value)
+        values = tuple(values)
+        data = marshal.dumps(values, 4)
+        # marshal writes any object with a buffer (a numpy float, an array) as its bytes: such a record is refused
+        # by reading it back (it is then not equal; nor is one with a NaN, which only costs the pickle).
+        if marshal.loads(data) == values:
+            return _AS_FIELDS + data
+    except (ValueError, TypeError, AttributeError):
+        pass
+    return _AS_PICKLE + pack(light)
+
+
+def decode_light(data: bytes) -> Light:
+    """The light record :func:`encode_light` gave ``data`` for."""
+    if data[:1] != _AS_FIELDS:
+        return pickle.loads(memoryview(data)[1:])
+    values = list(marshal.loads(memoryview(data)[1:]))
+    for index, cls, _ in _RECORD_FIELDS:
+        value = values[index]
+        if value is not None:
+            values[index] = cls(*value)
+    return Light(*values)

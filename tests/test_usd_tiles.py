@@ -8,7 +8,6 @@ import dataclasses
 import json
 import math
 import os
-import pickle
 import random
 import shutil
 import signal
@@ -22,7 +21,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 from pxr import Gf, Sdf, Usd, UsdGeom, UsdLux
 
-from sedris_light.lights import Flashing, Light, LightColour, Lobe, Moving, Strobing
+from sedris_light.lights import Flashing, Light, LightColour, Lobe, Moving, Strobing, decode_light, encode_light
 from sedris_light.usd import LightGroup, placement, read_stage, write_stage
 from sedris_light.usd import tiles
 from sedris_light.usd.tiles import TiledGroup, export_stage, split_tiles, tiled_group, write_tiled_stage
@@ -597,7 +596,7 @@ def test_a_light_spool_keeps_what_a_pass_over_its_lights_would_find(count, batch
         if count:
             index = data.draw(st.integers(min_value=-count, max_value=count - 1))
             assert spool[index] == lights[index]
-            assert pickle.loads(spool.packed_at(index)) == lights[index]
+            assert decode_light(spool.packed_at(index)) == lights[index]
         assert spool.source_ids == [light.source_id for light in lights]
         assert spool.positions.shape == (count, 3)
         assert spool.positions.tolist() == [list(light.position) for light in lights]
@@ -683,3 +682,22 @@ def test_import_checks_a_tiled_stage_s_palette_before_its_lights(tmp_path, monke
             assert done.returncode == 0, done.stderr
             outs.append(out.read_bytes())
         assert outs[0] == outs[1]
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.integers(min_value=1, max_value=12), st.data())
+def test_a_light_as_bytes_is_the_same_light_again(count, data):
+    """What travels to a tile's worker and sits in the command line's spool: every field back, equal and of the
+    same types; a record with a value marshal would change (a numpy float, an array) goes as a pickle instead."""
+    lights = data.draw(st.sampled_from([varied_lights, animated_lights]))(count)
+    for light in lights:
+        data_ = encode_light(light)
+        back = decode_light(data_)
+        assert data_[:1] == b"m" and back == light
+        assert [type(v) for v in dataclasses.astuple(back)] == [type(v) for v in dataclasses.astuple(light)]
+    odd = [dataclasses.replace(lights[0], position=(np.float64(1.5), 2.0, 3.0)),
+           dataclasses.replace(lights[0], candela_value=np.float32(100.0))]
+    for light in odd:
+        data_ = encode_light(light)
+        assert data_[:1] == b"p" and decode_light(data_) == light
+        assert type(decode_light(data_).position[0]) is type(light.position[0])

@@ -31,9 +31,9 @@ is ``/World/<group>/<tile>/<chunk>/<light>`` instead of ``/World/<group>/<chunk>
   types are a tile's own (numbered from 0 in each tile), so a tile's bytes depend on its lights alone.
 - Tiles are authored in this process (``jobs=1``), in worker processes (:mod:`sedris_light.workers`, spawned, so
   that they hold nothing of this process's memory: USD in a forked process keeps what it frees), or on a Dask cluster (``scheduler``). The parent
-  resolves each tile's lights, sends them (pickled field by field; the command line's as the pickles its
-  :class:`LightSpool` holds, never unpickled in the parent) and gets the tile layer's bytes back; at most a few
-  tiles are in flight at a time.
+  resolves each tile's lights, sends them (each as its fields, :func:`~sedris_light.lights.encode_light`; the
+  command line's as the bytes its :class:`LightSpool` holds, never decoded in the parent) and gets the tile
+  layer's bytes back; at most a few tiles are in flight at a time.
 
 Atomicity: a tile file is named by the SHA-256 of its bytes and written to a temporary file renamed into place (an
 existing file with those bytes is left alone); the root is written last, atomically; so a run never changes a file
@@ -64,7 +64,7 @@ from pxr import Sdf, Vt
 from .. import atomic
 from ..errors import OutputError, SedrisLightError, UsdExportError
 from ..lightstream import BATCH, Spool
-from ..lights import Light, pack
+from ..lights import Light, decode_light, encode_light, pack
 from ..paths import shown
 from ..workers import connect_dask
 from . import photometry, placement
@@ -121,8 +121,8 @@ class TiledGroup:
     #: before the tiles (except for IES profiles, which need each lobe). None: it makes that pass.
     source_ids: Sequence[str] | None = None
     time_reach: TimeReach | None = None
-    #: ``lights(indices)`` as each light's pickle (:func:`~sedris_light.lights.pack`), or None: a tile's lights
-    #: then travel to its worker as the bytes they are kept in, never unpickled in the parent.
+    #: ``lights(indices)`` as each light's bytes (:func:`~sedris_light.lights.encode_light`), or None: a tile's
+    #: lights then travel to its worker as the bytes they are kept in, never decoded in the parent.
     packed_lights: Callable[[np.ndarray], Iterable[bytes]] | None = None
 
     def __len__(self) -> int:
@@ -133,10 +133,11 @@ class LightSpool(Spool):
     """The spool of one transmittal's lights that a stage is written from (the command line appends each light as it
     is checked).
 
-    Each light is kept pickled on its own, so that sorting the lights into tiles and sending a tile's lights to a
-    worker move their bytes and never unpickle them in the parent; iterating or indexing gives the lights. What a
-    tiled stage needs of every light before any tile (positions, source ids, the animation's reach) is kept as the
-    lights come, so that no pass over a million lights is made for it (docs/PERFORMANCE.md, "Scale").
+    Each light is kept as bytes of its own (:func:`~sedris_light.lights.encode_light`), so that sorting the lights
+    into tiles and sending a tile's lights to a worker move their bytes and never decode them in the parent;
+    iterating or indexing gives the lights. What a tiled stage needs of every light before any tile (positions,
+    source ids, the animation's reach) is kept as the lights come, so that no pass over a million lights is made
+    for it (docs/PERFORMANCE.md, "Scale").
     """
 
     def __init__(self, batch: int = BATCH, folder: str | os.PathLike | None = None):
@@ -152,7 +153,7 @@ class LightSpool(Spool):
         self._positions.extend(light.position)
         self.source_ids.append(light.source_id)
         self.time_reach.add(light)
-        super().append(pack(light))
+        super().append(encode_light(light))
 
     @property
     def positions(self) -> np.ndarray:
@@ -160,13 +161,13 @@ class LightSpool(Spool):
         return np.array(self._positions, dtype=np.float64).reshape(-1, 3)
 
     def __iter__(self) -> Iterator[Light]:
-        return map(pickle.loads, self.packed())
+        return map(decode_light, self.packed())
 
     def __getitem__(self, index: int) -> Light:
-        return pickle.loads(self.packed_at(index))
+        return decode_light(self.packed_at(index))
 
     def packed(self) -> Iterator[bytes]:
-        """Each light's pickle, in order."""
+        """Each light's bytes (:func:`~sedris_light.lights.encode_light`), in order."""
         return super().__iter__()
 
     def packed_at(self, index: int) -> bytes:
@@ -230,7 +231,7 @@ def _spooled_group(group: LightGroup) -> TiledGroup:
             yield from (at(int(i)) for i in indices)
             return
         try:
-            yield from (own if packed or not kept else map(pickle.loads, own))
+            yield from (own if packed or not kept else map(decode_light, own))
         finally:
             own.close()
 
@@ -409,7 +410,8 @@ class _Job:
     names: list
     indices: list
     samples: dict | None = None
-    #: ``lights`` are each light's pickle (unpickled by the worker), not Light records.
+    #: ``lights`` are each light's bytes (:func:`~sedris_light.lights.encode_light`, decoded by the worker), not
+    #: Light records.
     packed: bool = False
 
 
@@ -453,7 +455,7 @@ def author_tile(context: _Context, job: _Job) -> TileResult:
     points: list[tuple] = []
     radii: list[float] = []
     without = 0
-    lights = [pickle.loads(raw) for raw in job.lights] if job.packed else job.lights
+    lights = [decode_light(raw) for raw in job.lights] if job.packed else job.lights
     names, indices = job.names, job.indices
     chunk_count = -(-len(lights) // LIGHTS_PER_CHUNK)
     for chunk_index in range(chunk_count):
@@ -750,14 +752,21 @@ def _without_note(without: int, intensity: str) -> str | None:
             "intensity, radius 0): there is no candela to show")
 
 
-def _jobs_of(groups, origins, names, tiles, samples) -> Iterator[tuple[str, bytes]]:
-    """Each tile's job, packed, made when it is asked for (so that only the tiles in flight are in memory)."""
+def _jobs_of(groups, origins, names, tiles, samples, encode: bool = False) -> Iterator[tuple[str, "_Job"]]:
+    """Each tile's job, made when it is asked for (so that only the tiles in flight are in memory); ``encode``: with
+    its lights as bytes (a job for another process: :func:`~sedris_light.lights.encode_light` is half the time of
+    pickling the records with the job)."""
     mapping = samples if samples is not None and not callable(samples) else None
     for tile in tiles:
         group = groups[tile.group_index]
         indices = tile.indices
         packed = group.packed_lights is not None
-        lights = list(group.packed_lights(indices) if packed else group.lights(indices))
+        if packed:
+            lights = list(group.packed_lights(indices))
+        elif encode:
+            lights, packed = [encode_light(light) for light in group.lights(indices)], True
+        else:
+            lights = list(group.lights(indices))
         if len(lights) != len(indices):
             raise ValueError(f"group {group.name!r}: lights() gave {len(lights)} lights for {len(indices)} indices")
         group_names = names[tile.group_index]
@@ -782,7 +791,7 @@ class _LazyJobs(Sequence):
 
     def __getitem__(self, index):
         groups, origins, names, tiles, samples = self._args
-        name, job = next(_jobs_of(groups, origins, names, [tiles[index]], samples))
+        name, job = next(_jobs_of(groups, origins, names, [tiles[index]], samples, encode=True))
         return name, pack(job)
 
 
@@ -802,7 +811,7 @@ def _author_tiles(context: _Context, groups, origins, names, tiles, samples, job
         return
     context_bytes = _context_bytes(context)
     if scheduler is not None:
-        packed = ((name, pack(job)) for name, job in _jobs_of(groups, origins, names, tiles, samples))
+        packed = ((name, pack(job)) for name, job in _jobs_of(groups, origins, names, tiles, samples, encode=True))
         yield from _on_dask(context_bytes, packed, len(tiles), scheduler, connect_timeout, target)
         return
     import functools
