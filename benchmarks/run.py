@@ -26,7 +26,8 @@ best of several runs (the machine is shared; other load only ever adds time):
 * ``tiles``   benchmarks/tiles_bench.py --lights 1000000: tiled_convert_time_ratio (bar <= 0.5),
               tiled_open_root_ratio (<= 0.01), tiled_open_all_ratio (<= 1.0), tiled_peak_process_mb (<= 1536);
 * ``scale``   benchmarks/scale_bench.py (100,000 and 1,000,000 lights, four layouts, every command; about two hours
-              and 20 GB of disk): scale_validate_json_ratio (bar <= 3), every scale_<command>_time_ratio (<= 1.2).
+              and 20 GB of disk): scale_validate_json_ratio (bar <= 3), every scale_<command>_time_ratio (<= 1.2),
+              scale_tiled_convert_time_ratio (<= 0.5: the tiled convert against --tiles none, reading included).
 
 ``srf``, ``tiles`` and ``scale`` run in the full mode only (or when named with --only): their bars are at a million
 lights. A figure printed with a tag (``scale_evaluate_time_ratio[xml-top]: ...``) is held to the bar of its name.
@@ -80,6 +81,7 @@ BARS = {
     "tiled_open_all_ratio": ("<=", 1.0),
     "tiled_peak_process_mb": ("<=", 1536.0),
     "scale_validate_json_ratio": ("<=", 3.0),
+    "scale_tiled_convert_time_ratio": ("<=", 0.5),
     **{f"scale_{command}_time_ratio": ("<=", 1.2) for command in ("validate", "evaluate", "convert", "import")},
 }
 #: Figures that must be printed, bar or not.

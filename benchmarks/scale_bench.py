@@ -20,10 +20,15 @@ processes, polled every 20 ms from /proc). Printed, per command and layout:
 * ``scale_validate_jobs_speedup``: validate's wall time over ``validate --jobs N``'s (N: ``--jobs``, default 2),
   the same file in the same run (no bar: it is bounded by what two processes get on the host; the JSON layouts
   are split, XML is checked in one process).
+* ``scale_tiled_convert_time_ratio``: at the largest size, ``convert``'s wall time (a tiled stage above 100,000
+  lights, ``--jobs`` N workers, default the CPU count) over ``convert_single``'s (``--tiles none``: one layer),
+  the same file in the same run: SPEC 7's bar (<= 0.5 with two jobs) as a user meets it, reading included
+  (``tiles_bench.py`` measures it with the lights already in memory).
 
 The commands: ``validate FILE``; ``validate_jobs``: ``validate --jobs N FILE``; ``evaluate FILE --light <the middle
 light> --at 0,0`` (one light of the file);
-``convert FILE -o OUT.usdc`` (the default layout and tiling); ``import OUT.usdc -o BACK.json``.
+``convert FILE -o OUT.usdc`` (the default layout and tiling); ``convert_single``: the same with ``--tiles none``;
+``import OUT.usdc -o BACK.json``.
 """
 from __future__ import annotations
 
@@ -45,7 +50,7 @@ REPO = HERE.parent
 SEED = REPO / "samples" / "pyramid-example-1.json"
 CLI = [sys.executable, "-m", "sedris_light_cli.main"]
 LAYOUTS = ("json-top", "json-container-tables-after", "xml-top", "xml-container-tables-after")
-COMMANDS = ("validate", "validate_jobs", "evaluate", "convert", "import")
+COMMANDS = ("validate", "validate_jobs", "evaluate", "convert", "convert_single", "import")
 
 
 # -- generating ------------------------------------------------------------------------------------------------------
@@ -197,6 +202,9 @@ def command_argv(command: str, path: Path, n: int, work: Path, jobs: int | None)
     if command == "convert":
         argv = [*CLI, "convert", str(path), "-o", str(stage), "-q", "--force"]
         return argv + (["--jobs", str(jobs)] if jobs else [])
+    if command == "convert_single":
+        return [*CLI, "convert", str(path), "-o", str(work / f"{path.stem}-single.usdc"), "-q", "--force",
+                "--tiles", "none"]
     # The default limits: they guard time, and must let a database of this scale through.
     return [*CLI, "import", str(stage), "-o", str(work / f"{path.stem}-back.json"), "-q", "--force"]
 
@@ -246,6 +254,11 @@ def main(argv: list[str] | None = None) -> int:
                 tag = "" if layout == "json-top" else f"[{layout}]"
                 print(f"scale_validate_jobs_speedup{tag}[{n}]: {speedup:.2f}", flush=True)
             small, large = sizes[0], sizes[-1]
+            if {"convert", "convert_single"} <= set(commands):
+                tag = "" if layout == "json-top" else f"[{layout}]"
+                ratio = results["convert"][large]["wall"] / results["convert_single"][large]["wall"]
+                print(f"scale_tiled_convert_time_ratio{tag}: {ratio:.3f} (--jobs {args.jobs or os.cpu_count()}, "
+                      f"{large:,} lights)", flush=True)
             if len(sizes) > 1:
                 # The host's speed drifts by a quarter within the hour: the smallest size is measured again after
                 # the largest and its faster run counts, so that a slow first run never flatters the ratio.
@@ -265,7 +278,7 @@ def main(argv: list[str] | None = None) -> int:
                 print(f"scale_{command}_memory_per_light{tag}: {memory:.0f}")
             for n in [10, *sizes]:   # the stages and their imports, not the inputs (--keep reuses those)
                 stem = f"scale-{n}-{layout}"
-                for stale in (folder / f"{stem}.usdc", folder / f"{stem}-back.json"):
+                for stale in (folder / f"{stem}.usdc", folder / f"{stem}-single.usdc", folder / f"{stem}-back.json"):
                     if stale.exists():
                         stale.unlink()
                 shutil.rmtree(folder / f"{stem}_tiles", ignore_errors=True)

@@ -14,8 +14,8 @@ def test_tagged_figures_meet_the_bar_of_their_name(capsys):
                "scale_validate_time_ratio": "0.9", "scale_evaluate_time_ratio[xml-top]": "1.3",
                "scale_evaluate_time_ratio": "1.0", "scale_convert_time_ratio": "0.8"}
     failed = run.check_bars(figures, ["scale"])
-    assert failed == ["scale_validate_json_ratio[json-top,100000]", "scale_evaluate_time_ratio[xml-top]",
-                      "scale_import_time_ratio (missing)"]
+    assert failed == ["scale_validate_json_ratio[json-top,100000]", "scale_tiled_convert_time_ratio (missing)",
+                      "scale_evaluate_time_ratio[xml-top]", "scale_import_time_ratio (missing)"]
     assert "bar_scale_validate_json_ratio: pass (2.1 <= 3)" in capsys.readouterr().out
 
 
