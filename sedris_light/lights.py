@@ -195,11 +195,11 @@ def pack(obj: Any) -> bytes:
 
 _AS_FIELDS, _AS_PICKLE = b"m", b"p"
 _LIGHT_VALUES = field_values(Light)
+_RECORDS = {"primary": LightColour, "secondary": LightColour, "lobe": Lobe, "flashing": Flashing,
+            "strobing": Strobing, "moving": Moving, "source": Source}
 #: The Light fields that hold a record (or None), by position: each travels as the tuple of its own fields.
-_RECORD_FIELDS = tuple((index, cls, field_values(cls)) for index, (name, cls) in enumerate(
-    (f.name, {"primary": LightColour, "secondary": LightColour, "lobe": Lobe, "flashing": Flashing,
-              "strobing": Strobing, "moving": Moving, "source": Source}.get(f.name))
-    for f in dataclasses.fields(Light)) if cls is not None)
+_RECORD_FIELDS = tuple((index, _RECORDS[f.name], field_values(_RECORDS[f.name]))
+                       for index, f in enumerate(dataclasses.fields(Light)) if f.name in _RECORDS)
 
 
 def encode_light(light: Light) -> bytes:

@@ -20,6 +20,7 @@ import tempfile
 from dataclasses import dataclass, field
 from typing import Any, BinaryIO, Callable, Container, Iterator
 
+from .build import MEMO_ENTRIES
 from .lights import pickler
 from .model import ColourIndex, ColourTableGroup, GEOGRAPHIC_SRFS, LIGHT_SOURCES
 from .reading import Checked, check_source
@@ -29,8 +30,6 @@ from .resolve import _point_light, _source_light, frame_of, relocated, to_earth
 BATCH = 1024
 #: How many ids a message about a missing one lists.
 LISTED_IDS = 10
-#: Memo nodes whose light a pass keeps (the checker's memo of Points holds at most build.MEMO_ENTRIES).
-RESOLVED_KEPT = 4096
 
 
 @dataclass
@@ -60,6 +59,7 @@ class _Lights:
         #: The checker that makes the nodes this consumer is given: the builder, or a second pass's own.
         self.maker = None
         #: id of a memo node -> (that node, the light resolved from a Point made from it); with this pass's tables.
+        #: One entry a node of the checker's memo, which keeps at most MEMO_ENTRIES.
         self.resolved: dict[int, tuple] = {}
 
     def node(self, node) -> None:
@@ -104,7 +104,7 @@ class _Lights:
         if held is not None and held[0] is source:   # the source itself is held, so its id is not another's
             return relocated(held[1], node)
         light = _point_light(node, self.groups)
-        if len(self.resolved) >= RESOLVED_KEPT:
+        if len(self.resolved) >= MEMO_ENTRIES:   # a guard: the memo's own bound keeps it from filling
             self.resolved.clear()
         self.resolved[id(source)] = (source, light)
         return light
