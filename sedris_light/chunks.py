@@ -214,7 +214,7 @@ def _tail_start(fh: BinaryIO, pattern: re.Pattern, separator: bytes, size: int, 
         _, stop = json.JSONDecoder().raw_decode(text)
     except ValueError:   # not JSON there, not UTF-8, or a light larger than the window
         return None
-    if not text[stop:].lstrip(" \t\r\n")[:1] in ("]", ","):
+    if text[stop:].lstrip(" \t\r\n")[:1] not in ("]", ","):
         return None
     return found + len(text[:stop].encode("utf-8"))
 
