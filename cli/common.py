@@ -36,12 +36,13 @@ class StreamedInput:
 
 
 def read_lights(path: str, options: InputOptions, on_light, *, ids=None, on_restart=None,
-                quiet_warnings: bool = False) -> StreamedInput:
+                quiet_warnings: bool = False, in_chunks=None) -> StreamedInput:
     """Read one input (a file, or ``-`` for stdin) as a stream, giving ``on_light`` each of its lights (those of
     ``ids`` when given) as it is checked. Its warnings are printed (unless --quiet) once it has been read; errors
     raise InvalidTransmittal (after the warnings), and so does a warning under --strict (StrictWarnings). What
     ``on_light`` was given counts only when this returns. ``quiet_warnings``: leave the warnings (and --strict) to
-    the caller."""
+    the caller. ``in_chunks(path)``: read a JSON file in worker processes instead, when it can be (the
+    :class:`~sedris_light.lightstream.Streamed`, or None: then it is read here)."""
     from sedris_light.api import _encoding_of, _format_unknown
     from sedris_light.errors import InvalidTransmittal, ReadFailure
     from sedris_light.lightstream import stream_lights
@@ -57,7 +58,9 @@ def read_lights(path: str, options: InputOptions, on_light, *, ids=None, on_rest
         encoding = options.input_format if path == STDIO else _encoding_of(path, source)
         if encoding is None:
             raise InvalidTransmittal(name, [_format_unknown()])
-        streamed = stream_lights(source, encoding, on_light, ids=ids, on_restart=on_restart)
+        streamed = in_chunks(path) if in_chunks is not None and path != STDIO and encoding == "json" else None
+        if streamed is None:
+            streamed = stream_lights(source, encoding, on_light, ids=ids, on_restart=on_restart)
     checked = streamed.checked
     if not checked.ok:
         if not quiet_warnings:
@@ -72,7 +75,7 @@ def read_lights(path: str, options: InputOptions, on_light, *, ids=None, on_rest
 
 
 def read_all_lights(paths, options: InputOptions, on_light_of, progress: Progress | None = None,
-                    on_restart_of=None) -> list[StreamedInput]:
+                    on_restart_of=None, in_chunks_of=None) -> list[StreamedInput]:
     """:func:`read_lights` for each input in turn (``on_light_of(k)`` takes the k-th input's lights): warnings
     printed once all are read (not through a progress bar), the first input with errors stops the reading
     (InvalidTransmittal, its errors printed by the caller after those warnings), --strict checked over all of
@@ -84,7 +87,9 @@ def read_all_lights(paths, options: InputOptions, on_light_of, progress: Progres
         for k, path in enumerate(paths):
             restart = on_restart_of(k) if on_restart_of is not None else None
             try:
-                found.append(read_lights(path, options, on_light_of(k), on_restart=restart, quiet_warnings=True))
+                chunked = in_chunks_of(k) if in_chunks_of is not None else None
+                found.append(read_lights(path, options, on_light_of(k), on_restart=restart, quiet_warnings=True,
+                                         in_chunks=chunked))
             except InvalidTransmittal as exc:
                 failed = exc
                 raise

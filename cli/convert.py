@@ -105,7 +105,7 @@ def _samples_spec(ctx, param, value):
                    "load by payload; auto tiles a stage of more than 100,000 lights (10,000 a tile), none writes "
                    "one layer.")
 @click.option("--jobs", "-j", type=AsciiInt(min=1), default=None, metavar="N",
-              help="Worker processes writing the tiles (default: the CPU count).")
+              help="Worker processes reading a large JSON input and writing the tiles (default: the CPU count).")
 @click.option("--scheduler", default=None, callback=scheduler_address, metavar="ADDRESS",
               help="Write the tiles on a Dask distributed scheduler at [tcp://]HOST:PORT (needs sedris-light[dask]).")
 @click.option("--connect-timeout", type=AsciiFloat(min=0, min_open=True), default=DEFAULT_CONNECT_TIMEOUT,
@@ -150,7 +150,8 @@ def run_convert(options: ConvertOptions) -> None:
         # Each input's lights go to a spool on disk as they are checked: the stage is written from there.
         spools = [held.enter_context(LightSpool()) for _ in options.inputs]
         read = read_all_lights(options.inputs, options.common, lambda k: spools[k].append, progress,
-                               on_restart_of=lambda k: spools[k].clear)
+                               on_restart_of=lambda k: spools[k].clear,
+                               in_chunks_of=lambda k: _in_chunks(spools[k], options.jobs))
         groups = [LightGroup(item.name or _stem(item.path), item.srf, spool, item.srf_parameters)
                   for item, spool in zip(read, spools)]
         count = sum(len(group.lights) for group in groups)
@@ -175,6 +176,19 @@ def run_convert(options: ConvertOptions) -> None:
         k = len(summary.tile_files)
         ies += f" ({k} {plural(k, 'tile')} in {shown(tiled)})"
     note(f"wrote {n} {plural(n, 'light')} to {shown(summary.target)}{ies}", options.common)
+
+
+def _in_chunks(spool, jobs: int | None):
+    """Reading one large JSON input in ranges of lights, in ``--jobs`` worker processes, into its spool."""
+    from sedris_light.chunks import stream_lights_in_chunks
+    from sedris_light.usd.tiles import LightPart, default_jobs
+    count = default_jobs() if jobs is None else jobs
+    if count < 2:
+        return None
+
+    def read(path: str):
+        return stream_lights_in_chunks(path, count, LightPart, spool.extend, spool.clear)
+    return read
 
 
 def _stem(path: str) -> str:

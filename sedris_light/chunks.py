@@ -16,15 +16,25 @@ inside a light or a string, or a last light wrongly found, leaves a document who
 worker finds a syntax error and the result is refused. When it is refused, for whatever reason, the file is checked
 again in one process: a file with issues costs a parallel pass more; a worker stops at the first issue it must not
 have, so an early issue costs little.
+
+``convert --jobs N`` reads the lights of one large JSON file the same way (:func:`stream_lights_in_chunks`), in
+more ranges than workers (at most ``LIGHT_RANGE_BYTES`` each), each range's lights resolved by the one reader
+(:func:`~.lightstream.stream_lights`) and sent back as the bytes a spool keeps. A light's pointer names its place
+in its range's document; the parent counts each range's items from the cuts (the text between two lights, one
+light more than its occurrences), each worker moves its pointers on by the ranges before it and checks that count
+against its own, and a light of the prefix or of what follows the list refuses the result. The same refusals as
+above apply, with one difference: colour tables after the lights, in every range's document, make the reader
+read its range's lights again once it knows them, as one process reads the file's again.
 """
 from __future__ import annotations
 
 import codecs
+import heapq
 import json
 import os
 import re
 from dataclasses import dataclass
-from typing import Any, BinaryIO
+from typing import Any, BinaryIO, Callable
 
 from .build import _Builder
 from .errors import ReaderSignal, ReadFailure
@@ -32,7 +42,7 @@ from .formats.json_stream import _CLASS_FIRST, JsonStream
 from .formats.text import TextStream
 from .gc_pause import collector_paused
 from .issues import Issue, IssueSink
-from .reading import _discard, check_source
+from .reading import Checked, _discard, check_source
 
 #: Files smaller than this are checked in one process: the workers' start and the prefix they each check again
 #: are not worth it.
@@ -67,6 +77,10 @@ class Plan:
     tail: int | None = None
     #: Characters of the prefix (the checker's offsets count characters).
     prefix_chars: int = 0
+    #: The text between two lights and the start of the next (what the cuts look for), and the separator's length:
+    #: a range holds one light more than the times ``cut`` starts in it.
+    cut: bytes = b""
+    separator_length: int = 0
 
 
 @dataclass(frozen=True)
@@ -172,7 +186,8 @@ def plan(path: str | os.PathLike, parts: int, *, min_bytes: int | None = None,
                    for i, s in enumerate(starts))
     levels = len(list_pointer.split("/")) - 1  # "/objects": one list in one object; each container two more
     return Plan(path, prefix, ranges, b"]}" * ((levels + 1) // 2), list_pointer,
-                int(first_pointer.rpartition("/")[2]), prefix_ids, tail, len(head))
+                int(first_pointer.rpartition("/")[2]), prefix_ids, tail, len(head),
+                separator + opening.encode("utf-8"), len(separator))
 
 
 def _next_match(fh: BinaryIO, pattern: re.Pattern, offset: int) -> int | None:
@@ -298,53 +313,77 @@ def _refusing(plan_: Plan):
     return refuses
 
 
+class _RangeWatch:
+    """What a worker notes of its range as its checker reads: the checkers of each pass, the list's items before the
+    tail (the range's own), and how many ids the checker had when it reached the tail (what follows the lights is
+    every range's: its ids are the last range's to count)."""
+
+    def __init__(self, plan_: Plan, index: int):
+        self.plan = plan_
+        self.start, self.stop = plan_.ranges[index]
+        self.last = self.stop is None
+        self.checkers: list = []
+        self.tail_ids: list[int] = []
+        self.items = 0
+
+    def source(self, fh: BinaryIO) -> "_Spliced":
+        """The range's document: the prefix, the range, then what follows the list (or the closing brackets)."""
+        plan_, start, stop = self.plan, self.start, self.stop
+        if self.last:
+            return _Spliced(fh, [(0, plan_.prefix), (start, None)])
+        if plan_.tail is not None:
+            return _Spliced(fh, [(0, plan_.prefix), (start, stop), (plan_.tail, None)])
+        return _Spliced(fh, [(0, plan_.prefix), (start, stop)], plan_.closing)
+
+    def on_start(self, checker) -> None:
+        self.checkers.append(checker)
+        if len(self.checkers) > 1:
+            return
+        plan_ = self.plan
+        tail_at = None if self.last or plan_.tail is None else \
+            plan_.prefix_chars + _characters(plan_.path, self.start, self.stop)
+        below = plan_.list_pointer + "/"
+        cut, first = len(below), plan_.first_index
+        unit, tail_ids = checker.unit, self.tail_ids
+
+        def watching(raw, pointer, depth, at_top, span=None):
+            if tail_at is not None and not tail_ids and span is not None and span[0] >= tail_at:
+                tail_ids.append(len(checker.ids))
+            if not tail_ids and pointer.startswith(below):
+                index = pointer[cut:]
+                if index.isdigit() and int(index) >= first:
+                    self.items += 1
+            unit(raw, pointer, depth, at_top, span)
+        checker.unit = watching
+
+    def range_ids(self) -> list[str]:
+        """The ids of this range's lights; the last range's also those after them (the others read them too)."""
+        ids = list(self.checkers[-1].ids)
+        tail_ids = self.tail_ids
+        return ids[self.plan.prefix_ids:tail_ids[0] if tail_ids else len(ids)]
+
+
+def _restart() -> None:
+    raise _NotClean   # a second pass: the ranges' documents are not the file's
+
+
 def check_chunk(chunk: Chunk) -> ChunkResult:
     """Check one range of a plan (in a worker; never raises: anything unexpected refuses the result)."""
     plan_ = chunk.plan
-    start, stop = plan_.ranges[chunk.index]
-    last = stop is None
-    checkers: list = []
     refuses = _refusing(plan_)
-    tail_ids: list[int] = []   # how many ids the checker had when it reached the tail
-
-    def restart() -> None:
-        raise _NotClean   # a second pass: the ranges' documents are not the file's
-
-    def on_start(checker) -> None:
-        checkers.append(checker)
-        if last or plan_.tail is None:
-            return
-        unit = checker.unit
-        tail_at = plan_.prefix_chars + _characters(plan_.path, start, stop)
-
-        # The tail's objects (tables after the lights) are every range's: their ids are the last range's to count.
-        def unit_marking_the_tail(raw, pointer, depth, at_top, span=None):
-            if not tail_ids and span is not None and span[0] >= tail_at:
-                tail_ids.append(len(checker.ids))
-            unit(raw, pointer, depth, at_top, span)
-        checker.unit = unit_marking_the_tail
-
+    watch = _RangeWatch(plan_, chunk.index)
     try:
         with open(plan_.path, "rb") as fh:
-            if last:
-                source = _Spliced(fh, [(0, plan_.prefix), (start, None)])
-            elif plan_.tail is not None:
-                source = _Spliced(fh, [(0, plan_.prefix), (start, stop), (plan_.tail, None)])
-            else:
-                source = _Spliced(fh, [(0, plan_.prefix), (start, stop)], plan_.closing)
-            checked = check_source(source, "json", on_node=_discard, keep_nodes=False, on_restart=restart,
-                                   issues_factory=lambda: _PrefixOnly(refuses),
-                                   on_start=on_start)
+            checked = check_source(watch.source(fh), "json", on_node=_discard, keep_nodes=False, on_restart=_restart,
+                                   issues_factory=lambda: _PrefixOnly(refuses), on_start=watch.on_start)
     except _NotClean:
         return ChunkResult(False, [], [])
     except Exception:   # a bug must not be this file's result: it is checked again in one process
         return ChunkResult(False, [], [])
     # The reader's own issues (before and after the checker's) did not go through the sink.
-    if checked.passes != 1 or checked.sink is None or not checkers or any(map(refuses, checked.issues)):
+    if checked.passes != 1 or checked.sink is None or not watch.checkers or any(map(refuses, checked.issues)):
         return ChunkResult(False, [], [])
-    # The ids of this range's lights; the last range's also those after them (the others read them too).
-    ids = list(checkers[-1].ids)
-    return ChunkResult(True, checked.issues, ids[plan_.prefix_ids:tail_ids[0] if tail_ids else len(ids)])
+    return ChunkResult(True, checked.issues, watch.range_ids())
 
 
 _CONTINUATION_BYTES = bytes(range(0x80, 0xC0))
@@ -414,3 +453,180 @@ def validate_file_in_chunks(path: str | os.PathLike, max_bytes: int, *, jobs: in
     sink = IssueSink(limit, accept)
     sink.extend(issues)
     return Validated(list(sink), sink.counts["error"], sink.counts["warning"], sink.total)
+
+
+# -- reading the lights of one large file in worker processes (convert --jobs N) -------------------------------------
+
+#: The most bytes of the file a range of lights read in a worker holds (more ranges than workers, so that each
+#: result a worker sends back stays small and the workers finish together).
+LIGHT_RANGE_BYTES = 32 << 20
+
+
+@dataclass(frozen=True)
+class LightsChunk:
+    """One range of a plan whose lights a worker reads into a part (``collector()``: its ``append`` takes each
+    light). ``shift``: the list's items in the ranges before this one, and ``items`` this range's, both counted in
+    the parent from the cuts (None for the last range): the worker checks its own count against ``items``."""
+    plan: Plan
+    index: int
+    shift: int
+    items: int | None
+    collector: Callable[[], Any]
+
+
+@dataclass
+class LightsChunkResult:
+    """What a worker read of its range: ``clean`` as for :class:`ChunkResult`, the issues (the prefix's), the ids
+    its range registered, its lights (``part``), how many and the smallest ids, and the transmittal's header."""
+    clean: bool
+    issues: list[Issue]
+    ids: list[str]
+    part: Any = None
+    count: int = 0
+    first_ids: list[str] | None = None
+    name: str = ""
+    srf: str = ""
+    parameters: dict | None = None
+
+
+def stream_chunk(chunk: LightsChunk) -> LightsChunkResult:
+    """Read the lights of one range of a plan (in a worker; never raises: anything unexpected refuses the result).
+
+    The range's document numbers the list's items from the plan's ``first_index``; each light's pointer is moved
+    on by ``shift`` items, to the file's own. A light that is not an item of the range (one of the prefix or of
+    what follows the list, which other ranges read too) refuses the result. Colour tables after the lights are in
+    every range's document: its lights are read again once they are known, as one process reads them again."""
+    from .lightstream import LISTED_IDS, stream_lights
+    from .resolve import moved_light
+    plan_ = chunk.plan
+    refuses = _refusing(plan_)
+    watch = _RangeWatch(plan_, chunk.index)
+    part = chunk.collector()
+    below = plan_.list_pointer + "/"
+    cut, first, shift = len(below), plan_.first_index, chunk.shift
+    limit = None if chunk.items is None else first + chunk.items
+    keys: list[str] = []   # each light's id, or its pointer in the file
+
+    def on_light(light) -> None:
+        pointer = light.pointer
+        index, slash, rest = pointer[cut:].partition("/")
+        if not pointer.startswith(below) or not index.isdigit():
+            raise _NotClean
+        at = int(index)
+        if at < first or (limit is not None and at >= limit):
+            raise _NotClean
+        if shift:
+            light = moved_light(light, f"{below}{at + shift}{slash}{rest}")
+        keys.append(light.source_id)
+        part.append(light)
+
+    def forget() -> None:
+        # The lights are read again: once the tables after them are known (the range's document holds them), or
+        # in a pass of the reader's own, which the number of checkers tells and which refuses the result.
+        keys.clear()
+        part.clear()
+
+    try:
+        with open(plan_.path, "rb") as fh:
+            streamed = stream_lights(watch.source(fh), "json", on_light, on_restart=forget,
+                                     issues_factory=lambda: _PrefixOnly(refuses), on_start=watch.on_start)
+    except _NotClean:
+        return LightsChunkResult(False, [], [])
+    except Exception:   # a bug must not be this file's result: it is read again in one process
+        return LightsChunkResult(False, [], [])
+    checked = streamed.checked
+    if not checked.ok or checked.passes > 2 or checked.sink is None or len(watch.checkers) != 1 \
+            or any(map(refuses, checked.issues)) or (chunk.items is not None and watch.items != chunk.items):
+        return LightsChunkResult(False, [], [])
+    return LightsChunkResult(True, checked.issues, watch.range_ids(), part, streamed.count,
+                             heapq.nsmallest(LISTED_IDS, keys), checked.name, checked.srf, dict(checked.parameters))
+
+
+def range_items(plan_: Plan) -> list[int]:
+    """How many items of the list each range but the last holds, by the cuts: one more than the times the text
+    between two lights and the start of the next starts in it."""
+    counts = []
+    with open(plan_.path, "rb") as fh:
+        for start, stop in plan_.ranges[:-1]:
+            counts.append(1 + _occurrences(fh, plan_.cut, start, stop))
+    return counts
+
+
+def _occurrences(fh: BinaryIO, text: bytes, start: int, stop: int) -> int:
+    """How many times ``text`` starts in bytes ``start``..``stop`` of ``fh`` (it cannot overlap itself: it starts
+    with the separator's comma)."""
+    count, carry, offset = 0, b"", start
+    keep = len(text) - 1
+    fh.seek(start)
+    while offset < stop:
+        block = fh.read(min(4 * _WINDOW, stop - offset))
+        if not block:
+            break
+        offset += len(block)
+        data = carry + block
+        count += data.count(text)
+        carry = data[-keep:] if keep else b""
+    return count
+
+
+def _lights_died(chunk: LightsChunk, exitcode: int | None) -> LightsChunkResult:
+    return LightsChunkResult(False, [], [])
+
+
+def stream_lights_in_chunks(path: str | os.PathLike, jobs: int, collector: Callable[[], Any],
+                            on_part: Callable[[Any], None], on_restart: Callable[[], None] | None = None, *,
+                            min_bytes: int | None = None, survey_units: int | None = None,
+                            range_bytes: int = LIGHT_RANGE_BYTES):
+    """:func:`~.lightstream.stream_lights` of one large JSON file in ``jobs`` worker processes: each range's lights
+    are collected in a part (``collector()``, whose ``append`` takes a light) and handed, in file order, to
+    ``on_part``. Returns the :class:`~.lightstream.Streamed`, or None when the file must be read in one process
+    (too small, an unusual layout, a result refused as :func:`check_in_chunks` refuses one: then ``on_restart``
+    was told to forget the parts it was given, if any)."""
+    from .lightstream import LISTED_IDS, Streamed
+    from .resolve import frame_of
+    from .workers import run_pool
+    if jobs < 2:
+        return None
+    size = os.path.getsize(path)
+    parts = max(jobs, -(-size // max(1, range_bytes)))
+    planned = plan(path, parts, min_bytes=min_bytes, survey_units=survey_units)
+    if planned is None or not planned.cut:
+        return None
+    counts = range_items(planned)
+    shifts = [0]
+    for count in counts:
+        shifts.append(shifts[-1] + count)
+    chunks = [LightsChunk(planned, k, shifts[k], counts[k] if k < len(counts) else None, collector)
+              for k in range(len(planned.ranges))]
+    results = run_pool(chunks, stream_chunk, _lights_died, size=jobs)
+    first: LightsChunkResult | None = None
+    given = False
+    registered = 0
+    ids: set[str] = set()
+    count = 0
+    smallest: list[str] = []
+    try:
+        for result in results:
+            if not result.clean or (first is not None and result.issues != first.issues):
+                return _refused(given, on_restart)
+            first = first or result
+            registered += len(result.ids)
+            ids.update(result.ids)
+            count += result.count
+            smallest = sorted(smallest + list(result.first_ids or ()))[:LISTED_IDS]
+            given = True
+            on_part(result.part)
+    finally:
+        results.close()
+    # An id used in two ranges is an error the whole file has and no worker saw.
+    if first is None or len(ids) != registered:
+        return _refused(given, on_restart)
+    parameters = dict(first.parameters or {})
+    checked = Checked(first.issues, first.name, first.srf, True, passes=1, parameters=parameters)
+    return Streamed(checked, count, smallest, frame_of(first.srf, parameters), 1)
+
+
+def _refused(given: bool, on_restart) -> None:
+    if given and on_restart is not None:
+        on_restart()
+    return None

@@ -143,10 +143,11 @@ class _Reversed:
 
 def stream_lights(source: BinaryIO, encoding: str, on_light: Callable[[Any], None], *,
                   ids: Container[str] | None = None, on_restart: Callable[[], None] | None = None,
-                  issues_factory=None) -> Streamed:
+                  issues_factory=None, on_start: Callable[[Any], None] | None = None) -> Streamed:
     """Check the transmittal in ``source`` and give ``on_light`` each of its lights (those whose id, or pointer when
     it has none, is in ``ids``, when given), in document order. The caller must discard what it was given when the
-    result's ``checked.ok`` is False (lights of a file with errors are no lights)."""
+    result's ``checked.ok`` is False (lights of a file with errors are no lights). ``on_start`` is told of each
+    pass's checker before it reads (:func:`~sedris_light.reading.check_source`)."""
     consumer = _Lights(on_light, ids, None)
     second: list[_Lights] = []
 
@@ -166,7 +167,7 @@ def stream_lights(source: BinaryIO, encoding: str, on_light: Callable[[Any], Non
             later.maker = builder
 
     checked = check_source(source, encoding, on_node=consumer.node, on_restart=lambda: _restart(consumer, on_restart),
-                           issues_factory=issues_factory, on_start=_attach(consumer), on_node_again=again,
+                           issues_factory=issues_factory, on_start=_attach(consumer, on_start), on_node_again=again,
                            wanted_again=ids, on_start_again=told)
     consumer.flush()
     if second:
@@ -176,9 +177,11 @@ def stream_lights(source: BinaryIO, encoding: str, on_light: Callable[[Any], Non
     return Streamed(checked, consumer.count, first, frame, checked.passes)
 
 
-def _attach(consumer: _Lights):
+def _attach(consumer: _Lights, also=None):
     def start(builder) -> None:
         consumer.builder = consumer.maker = builder
+        if also is not None:
+            also(builder)
     return start
 
 

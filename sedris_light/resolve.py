@@ -101,6 +101,13 @@ def relocated(light: Light, point) -> Light:
     return Light(*values)
 
 
+def moved_light(light: Light, pointer: str) -> Light:
+    """``light`` with another pointer (its place in the whole file, when a range of it was read on its own)."""
+    values = list(_LIGHT_FIELDS(light))
+    values[_POINTER] = pointer
+    return Light(*values)
+
+
 def _source_light(source) -> Light:
     f = source.fields
     ambient = colour_data_rgb(source.component(AmbientColour).fields)

@@ -150,10 +150,15 @@ class LightSpool(Spool):
         self.time_reach = TimeReach()
 
     def append(self, light: Light) -> None:
-        self._positions.extend(light.position)
-        self.source_ids.append(light.source_id)
-        self.time_reach.add(light)
-        super().append(encode_light(light))
+        super().append(_noted(light, self._positions, self.source_ids, self.time_reach))
+
+    def extend(self, part: "LightPart") -> None:
+        """Append the lights of a part (read in a worker), as their bytes."""
+        self._positions.extend(part.positions)
+        self.source_ids.extend(part.source_ids)
+        self.time_reach.merge(part.time_reach)
+        for item in part.packed:
+            super().append(item)
 
     @property
     def positions(self) -> np.ndarray:
@@ -176,6 +181,31 @@ class LightSpool(Spool):
     def clear(self) -> None:
         super().clear()
         self._forget()
+
+
+class LightPart:
+    """Lights kept as a :class:`LightSpool` keeps them, in memory: a worker's share of one transmittal's lights
+    (``sedris_light.chunks.stream_lights_in_chunks``), appended to the spool in file order."""
+
+    def __init__(self):
+        self.clear()
+
+    def append(self, light: Light) -> None:
+        self.packed.append(_noted(light, self.positions, self.source_ids, self.time_reach))
+
+    def clear(self) -> None:
+        self.packed: list[bytes] = []
+        self.positions = array("d")
+        self.source_ids: list[str] = []
+        self.time_reach = TimeReach()
+
+
+def _noted(light: Light, positions: array, source_ids: list[str], time_reach: TimeReach) -> bytes:
+    """The light's bytes, once what a spool keeps of every light beside them has been noted."""
+    positions.extend(light.position)
+    source_ids.append(light.source_id)
+    time_reach.add(light)
+    return encode_light(light)
 
 
 def tiled_group(group) -> TiledGroup:
@@ -795,7 +825,8 @@ class _LazyJobs(Sequence):
         return name, pack(job)
 
 
-def _default_jobs() -> int:
+def default_jobs() -> int:
+    """The worker processes ``--jobs`` means when it is not given: the CPUs this process may run on."""
     try:
         return max(1, len(os.sched_getaffinity(0)))
     except (AttributeError, OSError):
@@ -804,7 +835,7 @@ def _default_jobs() -> int:
 
 def _author_tiles(context: _Context, groups, origins, names, tiles, samples, jobs, scheduler, connect_timeout,
                   target: Path) -> Iterator[TileResult]:
-    size = min(jobs or _default_jobs(), len(tiles))
+    size = min(jobs or default_jobs(), len(tiles))
     if scheduler is None and size <= 1:
         for _, job in _jobs_of(groups, origins, names, tiles, samples):
             yield _result(_work(context, job), shown(target))
