@@ -202,6 +202,16 @@ _RECORD_FIELDS = tuple((index, _RECORDS[f.name], field_values(_RECORDS[f.name]))
                        for index, f in enumerate(dataclasses.fields(Light)) if f.name in _RECORDS)
 
 
+def light_fields(light: Light) -> list:
+    """A light record's fields in order, each record among them as the tuple of its own fields."""
+    values = list(_LIGHT_VALUES(light))
+    for index, _, record in _RECORD_FIELDS:
+        value = values[index]
+        if value is not None:
+            values[index] = record(value)
+    return values
+
+
 def encode_light(light: Light) -> bytes:
     """One light record as bytes (:func:`decode_light` makes it again, equal): its fields in order, nested records as
     tuples of theirs, marshalled; a record marshal cannot hold as it is (a value of another type than the plain
@@ -209,12 +219,7 @@ def encode_light(light: Light) -> bytes:
     for files from elsewhere. Half the time of pickling the record, and less to read back (a tile's lights go to
     a worker this way, and the command line's spool keeps them so)."""
     try:
-        values = list(_LIGHT_VALUES(light))
-        for index, _, record in _RECORD_FIELDS:
-            value = values[index]
-            if value is not None:
-                values[index] = record(value)
-        values = tuple(values)
+        values = tuple(light_fields(light))
         data = marshal.dumps(values, 4)
         # marshal writes any object with a buffer (a numpy float, an array) as its bytes: such a record is refused
         # by reading it back (it is then not equal; nor is one with a NaN, which only costs the pickle).

@@ -20,7 +20,8 @@ from pxr import Gf, Sdf, Usd, UsdGeom, UsdLux
 
 from sedris_light.lights import Light, LightColour, Lobe
 from sedris_light.usd import LightGroup, LightSamples, write_stage, writer
-from sedris_light.usd.attributes import OWN, SECTIONS
+from sedris_light.usd.attributes import OWN, SECTIONS, AttributeMemo, Where, exact_bytes, light_attributes
+from sedris_light.usd.frames import enu_frame
 from sedris_light.usd.naming import TYPES_ROOT
 from test_usd_helpers import (GEOCENTRIC, LSR, assert_valid, omni_light, run_with_plugin, seed_example_1,
                               seed_example_2, varied_lights)
@@ -221,6 +222,59 @@ def test_zero_and_negative_zero_are_different_types(tmp_path):
     values = [stage.GetPrimAtPath(f"/World/g/Lights_0000/{n}").GetAttribute(
         "sedris:pyramid:minimumColourIntensity").Get() for n in "abc"]
     assert [math.copysign(1.0, v) for v in values] == [1.0, -1.0, 1.0]
+
+
+def _moved(light: Light, rng: random.Random) -> Light:
+    """The light with another id, pointer and place and other lobe and source vectors: what its own values hold."""
+    def turned(v):
+        return None if v is None else tuple(x + rng.uniform(-0.1, 0.1) for x in v)
+    lobe, source = light.lobe, light.source
+    if lobe is not None:
+        lobe = dataclasses.replace(lobe, light_direction=turned(lobe.light_direction),
+                                   vertical_axis=turned(lobe.vertical_axis),
+                                   light_direction_as_read=turned(lobe.light_direction_as_read))
+    if source is not None:
+        source = dataclasses.replace(source, direction=turned(source.direction),
+                                     direction_as_read=turned(source.direction_as_read))
+    return dataclasses.replace(light, id=rng.choice([None, f"moved-{rng.random()}"]),
+                               pointer=f"/objects/{rng.random()}", position=turned(light.position), location_as_read=turned(light.location_as_read),
+                               lobe=lobe, source=source)
+
+
+def _parts(attributes):
+    return (attributes.prim_type, attributes.api_schemas, attributes.sections, attributes.type_key(),
+            *([(a.name, exact_bytes(v)) for a, v in getattr(attributes, part)] for part in ("shared", "own", "typical")))
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_the_attribute_memo_gives_every_light_the_values_of_its_own(seed):
+    rng = random.Random(seed)
+    srf = GEOCENTRIC if seed % 2 else LSR
+    lights = random_scene(seed, count=60, srf=srf)[0] + varied_lights(30, srf=srf, seed=seed)
+    for name in ("light-sources.json", "runway-geodetic.json", "approach-flashers.json", "runway-strobes.json"):
+        lights += api.load(SAMPLES / name).lights
+    again = [_moved(light, rng) for light in lights]
+    # A light that differs from another in one value of its kind only (-0.0 is not 0.0) has values of its own.
+    numbers = ("minimum_colour_intensity", "candela_value", "light_diameter", "light_extinguishing_range",
+               "plane_angular_offset", "upper_plane_angular_offset", "lower_plane_angular_offset")
+    flags = ("use_full_intensity", "invisible_behind", "random_area_light", "active_light_value", "has_plane",
+             "twinkling")
+    other = []
+    for light in lights:
+        name = rng.choice(numbers + flags)
+        value = getattr(light, name)
+        changed = (not value) if name in flags else (-value if value == 0.0 else value * 0.5)
+        other.append(dataclasses.replace(light, **{name: changed}))
+    signed = [dataclasses.replace(light, candela_value=-0.0) for light in lights if light.candela_value == 0.0]
+    assert signed
+    wheres = [Where(), Where((10.0, -20.0, 3.0), photometric=True), Where(ies_asset="./scene_ies/lobe_0.ies"),
+              Where((6378137.0, 1000.0, -2000.0), None, None, True, enu_frame((6378137.0, 1000.0, -2000.0)), True)]
+    for where in wheres:
+        memo = AttributeMemo()
+        stream = lights + again + other + signed + lights
+        for light in stream:
+            assert _parts(memo.attributes(light, where)) == _parts(light_attributes(light, where)), light
+        assert len(memo._held) < len(stream) * 0.6   # the lights moved were given their first's shared part
 
 
 # -- the table ------------------------------------------------------------------------------------------------------

@@ -14,7 +14,11 @@ parts, and the layouts of :mod:`sedris_light.usd.writer` only decide where each 
   depend on the light's placement too. The compact layout puts the first light's value on the type and lets a
   light author its own only where it differs, so it is right either way without being told which.
 
-The flat layout writes all three parts on every light.
+The flat layout writes all three parts on every light. The writers compute them through an
+:class:`AttributeMemo`: the lights of a database differ mostly in what their own part holds, so a light whose
+other values are those of one seen before (bit for bit) gets that one's shared and typical parts and computes only
+its own (two fifths of the time of the whole table). So a shared or typical row must not read what the memo's key
+leaves out: ``_OWN_FIELDS`` and the lobe's and the source's vectors (a test compares the memo with the table).
 
 To export another kind of light (a Cone or Blend lobe, a time behaviour, a light source), add a section to
 :data:`SECTIONS`: a test of the light that says when the section applies, and its rows. A row is an
@@ -27,13 +31,14 @@ from __future__ import annotations
 
 import dataclasses
 import io
+import marshal
 import pickle
 from dataclasses import dataclass
 from typing import Any, Callable, Sequence
 
 from pxr import Gf, Sdf, Vt
 
-from ..lights import Light
+from ..lights import Light, Lobe, Source, light_fields
 from . import photometry, placement
 from . import sources as source_prims
 from .errors import UsdExportError
@@ -434,10 +439,14 @@ class LightAttributes:
     shared: Values
     own: Values
     typical: Values
+    #: :meth:`type_key`, when it is known already (an :class:`AttributeMemo`'s).
+    key: bytes | None = None
 
     def type_key(self) -> bytes:
         """Equal for two lights exactly when their prim type, schemas, attributes and shared values are equal,
         value for value (see :func:`exact_bytes`)."""
+        if self.key is not None:
+            return self.key
         return exact_bytes((self.prim_type, self.api_schemas, self.sections, [v for _, v in self.shared]))
 
 
@@ -471,6 +480,77 @@ def light_attributes(light: Light, where: Where) -> LightAttributes:
     prim_type = "DistantLight" if light.directional_class == "Infinite_Light" else "SphereLight"
     return LightAttributes(prim_type, schemas, sections, tuple(parts[SHARED]), tuple(parts[OWN]),
                            tuple(parts[TYPICAL]))
+
+
+class AttributeMemo:
+    """:func:`light_attributes` for the lights of one tile or group (one ``where`` but for its IES asset and
+    samples): lights whose records differ only in what their own attributes say (id, pointer, place, lobe and
+    source vectors; a database's lights differ in little else) share the shared and typical parts and type key of
+    the first, and get their own part each. Lights with samples are not memoised (their samples are their own)."""
+
+    def __init__(self, entries: int = 4096):
+        self._held: dict[bytes, LightAttributes] = {}
+        self._entries = entries
+
+    def attributes(self, light: Light, where: Where) -> LightAttributes:
+        key = _content_key(light, where) if where.samples is None else None
+        if key is None:
+            return light_attributes(light, where)
+        held = self._held.get(key)
+        if held is None:
+            held = light_attributes(light, where)
+            held = dataclasses.replace(held, key=held.type_key())
+            if len(self._held) >= self._entries:
+                self._held.clear()
+            self._held[key] = held
+            return held
+        own = tuple((attribute, value_of(light, where)) for attribute, value_of in _own_rows(held.sections))
+        return LightAttributes(held.prim_type, held.api_schemas, held.sections, held.shared, own, held.typical,
+                               held.key)
+
+
+_OWN_ROWS: dict[int, tuple] = {}
+
+
+def _own_rows(sections: int) -> tuple:
+    """The rows of the own part for the sections that apply, in the order :func:`light_attributes` gives them."""
+    rows = _OWN_ROWS.get(sections)
+    if rows is None:
+        rows = _OWN_ROWS[sections] = tuple(
+            row for bit, (_, section) in zip(_BITS, SECTIONS) if sections & bit
+            for row in section if row[0].part == OWN)
+    return rows
+
+
+_LIGHT_NAMES = [f.name for f in dataclasses.fields(Light)]
+#: The Light fields only own attributes read (and the location as read, which the layouts author on each light).
+_OWN_FIELDS = tuple(_LIGHT_NAMES.index(name) for name in ("id", "pointer", "position", "location_as_read"))
+_LOBE, _SOURCE = _LIGHT_NAMES.index("lobe"), _LIGHT_NAMES.index("source")
+_LOBE_SHARED = len(("horizontal_width", "vertical_width"))
+_SOURCE_OWN = tuple(i for i, f in enumerate(dataclasses.fields(Source)) if f.name in ("direction", "direction_as_read"))
+assert [f.name for f in dataclasses.fields(Lobe)][:_LOBE_SHARED] == ["horizontal_width", "vertical_width"]
+
+
+def _content_key(light: Light, where: Where) -> bytes | None:
+    """Bytes equal for two lights exactly when every value but their own attributes' is, bit for bit (-0.0 is not
+    0.0), with the same IES asset; None for a record marshal cannot hold as it is (it is then not memoised)."""
+    values = light_fields(light)
+    for index in _OWN_FIELDS:
+        values[index] = None
+    lobe = values[_LOBE]
+    if lobe is not None:
+        values[_LOBE] = lobe[:_LOBE_SHARED]
+    source = values[_SOURCE]
+    if source is not None:
+        values[_SOURCE] = tuple(None if i in _SOURCE_OWN else v for i, v in enumerate(source))
+    values.append(where.ies_asset)
+    values = tuple(values)
+    try:
+        key = marshal.dumps(values, 4)
+    except ValueError:
+        return None
+    # marshal writes anything with a buffer (a numpy float) as its bytes: such a record comes back unequal.
+    return key if marshal.loads(key) == values else None
 
 
 def in_table_order(attributes: LightAttributes) -> Values:

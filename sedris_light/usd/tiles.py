@@ -69,7 +69,7 @@ from ..paths import shown
 from ..workers import connect_dask
 from . import photometry, placement
 from .animation import TimeReach, author_animation, layer_time_metadata
-from .attributes import Where, light_attributes, sample_arrays
+from .attributes import AttributeMemo, Where, sample_arrays
 from .attributes import _radius as _light_radius
 from .frames import FRAMES, LocalFrame, enu_frame, enu_rotation, geodetic
 from .naming import LIGHTS_PER_CHUNK, UniqueNames, chunk_name
@@ -478,6 +478,7 @@ def author_tile(context: _Context, job: _Job) -> TileResult:
     photometric = context.photometric
     scale = context.scale_intensity_by_candela
     plain = Where(origin, None, None, scale, local, photometric)
+    memo = AttributeMemo()
     samples = context.samples
     tile_samples = job.samples
     ies_assets = context.ies_assets
@@ -506,7 +507,7 @@ def author_tile(context: _Context, job: _Job) -> TileResult:
             if asset is not None or light_samples is not None:
                 where = Where(origin, asset, sample_arrays(light_samples, light) if light_samples is not None
                               else None, scale, local, photometric)
-            attributes = light_attributes(light, where)
+            attributes = memo.attributes(light, where)
             path = placer.light(chunk, names[k], light, attributes)
             if local is not None:
                 _keep_exact_location(layer, path, light, local, attributes)

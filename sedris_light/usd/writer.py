@@ -66,7 +66,7 @@ from ..model import SRF_PARAMETERS
 from ..paths import shown
 from . import placement
 from .animation import animation_span, author_animation, layer_time_metadata
-from .attributes import (LightAttributes, Where, author, identical, in_table_order, intensity_of, light_attributes,
+from .attributes import (AttributeMemo, LightAttributes, Where, author, identical, in_table_order, intensity_of,
                          sample_arrays)
 from .errors import UsdExportError, usd_reason
 from .frames import (ENU_TOKEN, FRAME, FRAME_HEIGHT, FRAME_LATITUDE, FRAME_LONGITUDE, FRAME_ORIGIN, FRAME_ROTATION,
@@ -392,6 +392,7 @@ def _author_lights(group_spec: Sdf.PrimSpec, group_index: int, group: LightGroup
     chunk_count = -(-len(lights) // LIGHTS_PER_CHUNK)
     # the usual case: one for every light
     plain = Where(origin, None, None, scale_intensity_by_candela, local, photometric)
+    memo = AttributeMemo()
     place = placer.light
     for chunk_index in range(chunk_count):
         chunk = Sdf.PrimSpec(group_spec, chunk_name(chunk_index, chunk_count), Sdf.SpecifierDef, "Xform")
@@ -406,7 +407,7 @@ def _author_lights(group_spec: Sdf.PrimSpec, group_index: int, group: LightGroup
                 where = Where(origin, asset,
                               sample_arrays(light_samples, light) if light_samples is not None else None,
                               scale_intensity_by_candela, local, photometric)
-            attributes = light_attributes(light, where)
+            attributes = memo.attributes(light, where)
             path = place(chunk, names.claim(light.source_id), light, attributes)
             if local is not None:
                 _keep_exact_location(group_spec.layer, path, light, local, attributes)
