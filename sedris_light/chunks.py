@@ -77,10 +77,9 @@ class Plan:
     tail: int | None = None
     #: Characters of the prefix (the checker's offsets count characters).
     prefix_chars: int = 0
-    #: The text between two lights and the start of the next (what the cuts look for), and the separator's length:
-    #: a range holds one light more than the times ``cut`` starts in it.
+    #: The text between two lights and the start of the next (what the cuts look for): a range holds one light more
+    #: than the times it starts in it.
     cut: bytes = b""
-    separator_length: int = 0
 
 
 @dataclass(frozen=True)
@@ -187,7 +186,7 @@ def plan(path: str | os.PathLike, parts: int, *, min_bytes: int | None = None,
     levels = len(list_pointer.split("/")) - 1  # "/objects": one list in one object; each container two more
     return Plan(path, prefix, ranges, b"]}" * ((levels + 1) // 2), list_pointer,
                 int(first_pointer.rpartition("/")[2]), prefix_ids, tail, len(head),
-                separator + opening.encode("utf-8"), len(separator))
+                separator + opening.encode("utf-8"))
 
 
 def _next_match(fh: BinaryIO, pattern: re.Pattern, offset: int) -> int | None:

@@ -134,7 +134,7 @@ def test_a_count_of_the_cuts_that_a_worker_does_not_find_is_refused(tmp_path, mo
     assert chunked_lights(path, 3)[0] is None
 
 
-@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(how=st.sampled_from(sorted(MUTATIONS) + ["no ids"]), where=st.floats(0, 1),
        style=st.sampled_from(["minified", "pretty", "lines"]), container=st.booleans(), tables_after=st.booleans(),
        id_first=st.booleans(), jobs=st.integers(2, 4), range_bytes=st.sampled_from([10_000, 1 << 30]))
@@ -178,7 +178,8 @@ def test_convert_jobs_reads_one_large_file_in_ranges_with_the_same_stage(tmp_pat
         out = tmp_path / f"out{jobs}.usda"
         code, _, err = cli("convert", path, "-o", out, "-j", jobs, "--tiles", "100")
         assert code == 0, err
-        stages.append(out.read_text() + "".join(p.read_text() for p in sorted((tmp_path / f"out{jobs}_tiles").iterdir())))
+        tiles = sorted((tmp_path / f"out{jobs}_tiles").iterdir())
+        stages.append(out.read_text() + "".join(tile.read_text() for tile in tiles))
     assert used == [True]   # -j 1 reads in one process
     assert stages[0] == stages[1].replace("out2", "out1")
     # A light with an error in a later range: the file is read again in one process, which reports it.

@@ -237,13 +237,15 @@ def _moved(light: Light, rng: random.Random) -> Light:
         source = dataclasses.replace(source, direction=turned(source.direction),
                                      direction_as_read=turned(source.direction_as_read))
     return dataclasses.replace(light, id=rng.choice([None, f"moved-{rng.random()}"]),
-                               pointer=f"/objects/{rng.random()}", position=turned(light.position), location_as_read=turned(light.location_as_read),
+                               pointer=f"/objects/{rng.random()}", position=turned(light.position),
+                               location_as_read=turned(light.location_as_read),
                                lobe=lobe, source=source)
 
 
 def _parts(attributes):
     return (attributes.prim_type, attributes.api_schemas, attributes.sections, attributes.type_key(),
-            *([(a.name, exact_bytes(v)) for a, v in getattr(attributes, part)] for part in ("shared", "own", "typical")))
+            *([(a.name, exact_bytes(v)) for a, v in getattr(attributes, part)]
+              for part in ("shared", "own", "typical")))
 
 
 @pytest.mark.parametrize("seed", range(6))
@@ -268,13 +270,20 @@ def test_the_attribute_memo_gives_every_light_the_values_of_its_own(seed):
     signed = [dataclasses.replace(light, candela_value=-0.0) for light in lights if light.candela_value == 0.0]
     assert signed
     wheres = [Where(), Where((10.0, -20.0, 3.0), photometric=True), Where(ies_asset="./scene_ies/lobe_0.ies"),
-              Where((6378137.0, 1000.0, -2000.0), None, None, True, enu_frame((6378137.0, 1000.0, -2000.0)), True)]
+              Where((6378137.0, 1000.0, -2000.0), None, None, True, enu_frame((6378137.0, 1000.0, -2000.0)), True),
+              # the options of the second, another origin and a frame: what only the own part reads
+              Where((6378137.0, 1000.0, -2000.0), None, None, False, enu_frame((6378137.0, 1000.0, -2000.0)), True)]
     for where in wheres:
         memo = AttributeMemo()
         stream = lights + again + other + signed + lights
         for light in stream:
             assert _parts(memo.attributes(light, where)) == _parts(light_attributes(light, where)), light
         assert len(memo._held) < len(stream) * 0.6   # the lights moved were given their first's shared part
+    # One memo across the options that change shared values (the intensity mapping, the IES asset).
+    memo = AttributeMemo()
+    for light in lights:
+        for where in wheres:
+            assert _parts(memo.attributes(light, where)) == _parts(light_attributes(light, where)), light
 
 
 # -- the table ------------------------------------------------------------------------------------------------------

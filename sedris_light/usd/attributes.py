@@ -483,10 +483,11 @@ def light_attributes(light: Light, where: Where) -> LightAttributes:
 
 
 class AttributeMemo:
-    """:func:`light_attributes` for the lights of one tile or group (one ``where`` but for its IES asset and
-    samples): lights whose records differ only in what their own attributes say (id, pointer, place, lobe and
-    source vectors; a database's lights differ in little else) share the shared and typical parts and type key of
-    the first, and get their own part each. Lights with samples are not memoised (their samples are their own)."""
+    """:func:`light_attributes` for the lights of one tile or group: lights whose records differ only in what their
+    own attributes say (id, pointer, place, lobe and source vectors; a database's lights differ in little else),
+    with the same IES asset and intensity options, share the shared and typical parts and type key of the first,
+    and get their own part each (the origin and frame of ``where`` feed only those). Lights with samples are not
+    memoised (their samples are their own)."""
 
     def __init__(self, entries: int = 4096):
         self._held: dict[bytes, LightAttributes] = {}
@@ -527,13 +528,15 @@ _LIGHT_NAMES = [f.name for f in dataclasses.fields(Light)]
 _OWN_FIELDS = tuple(_LIGHT_NAMES.index(name) for name in ("id", "pointer", "position", "location_as_read"))
 _LOBE, _SOURCE = _LIGHT_NAMES.index("lobe"), _LIGHT_NAMES.index("source")
 _LOBE_SHARED = len(("horizontal_width", "vertical_width"))
-_SOURCE_OWN = tuple(i for i, f in enumerate(dataclasses.fields(Source)) if f.name in ("direction", "direction_as_read"))
+_SOURCE_OWN = tuple(i for i, f in enumerate(dataclasses.fields(Source))
+                    if f.name in ("direction", "direction_as_read"))
 assert [f.name for f in dataclasses.fields(Lobe)][:_LOBE_SHARED] == ["horizontal_width", "vertical_width"]
 
 
 def _content_key(light: Light, where: Where) -> bytes | None:
     """Bytes equal for two lights exactly when every value but their own attributes' is, bit for bit (-0.0 is not
-    0.0), with the same IES asset; None for a record marshal cannot hold as it is (it is then not memoised)."""
+    0.0), with the same IES asset and intensity options; None for a record marshal cannot hold as it is (it is then
+    not memoised)."""
     values = light_fields(light)
     for index in _OWN_FIELDS:
         values[index] = None
@@ -543,7 +546,7 @@ def _content_key(light: Light, where: Where) -> bytes | None:
     source = values[_SOURCE]
     if source is not None:
         values[_SOURCE] = tuple(None if i in _SOURCE_OWN else v for i, v in enumerate(source))
-    values.append(where.ies_asset)
+    values += (where.ies_asset, where.scale_intensity_by_candela, where.photometric)
     values = tuple(values)
     try:
         key = marshal.dumps(values, 4)
