@@ -115,17 +115,6 @@ def test_a_refused_result_tells_the_spool_to_forget_what_it_was_given(tmp_path):
     assert chunked is None and cleared and len(spool) == 0
 
 
-def test_a_worker_that_dies_leaves_the_file_to_one_process(tmp_path, monkeypatch):
-    path = tmp_path / "lights.json"
-    path.write_text(dump(transmittal(200), "lines"))
-
-    def die(chunk):
-        import os
-        os._exit(9)
-    monkeypatch.setattr(chunks, "stream_chunk", die)
-    assert chunked_lights(path)[0] is None
-
-
 def test_a_count_of_the_cuts_that_a_worker_does_not_find_is_refused(tmp_path, monkeypatch):
     path = tmp_path / "lights.json"
     path.write_text(dump(transmittal(300), "lines"))

@@ -193,14 +193,22 @@ def test_an_id_used_in_two_chunks_is_one_process_duplicate(tmp_path):
     assert [i.code for i in serial.issues] == ["id-duplicate"]
 
 
-def test_a_worker_that_dies_leaves_the_file_to_one_process(tmp_path, monkeypatch):
+@pytest.mark.parametrize("worker", ["check_chunk", "stream_chunk"])   # validate --jobs, convert --jobs
+def test_a_worker_that_dies_leaves_the_file_to_one_process(tmp_path, monkeypatch, worker):
+    from sedris_light.usd.tiles import LightPart, LightSpool
     path = tmp_path / "lights.json"
     path.write_text(dump(transmittal(200), "lines"))
 
     def die(chunk):
         os._exit(9)
-    monkeypatch.setattr(chunks, "check_chunk", die)
-    assert chunks.validate_file_in_chunks(path, 1 << 30, jobs=2, min_bytes=0, survey_units=8) is None
+    monkeypatch.setattr(chunks, worker, die)
+    options = dict(min_bytes=0, survey_units=8)
+    if worker == "check_chunk":
+        assert chunks.validate_file_in_chunks(path, 1 << 30, jobs=2, **options) is None
+    else:
+        spool = LightSpool()
+        assert chunks.stream_lights_in_chunks(path, 2, LightPart, spool.extend, spool.clear, **options) is None
+        assert len(spool) == 0
 
 
 def test_small_files_xml_and_few_lights_are_not_split(tmp_path):
