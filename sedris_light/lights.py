@@ -193,6 +193,9 @@ def pack(obj: Any) -> bytes:
 
 # -- one light record as bytes ---------------------------------------------------------------------------------------
 
+#: Each Light field's position among its fields (what :func:`light_fields` and ``Light(*values)`` go by).
+LIGHT_FIELD_INDEX = {f.name: index for index, f in enumerate(dataclasses.fields(Light))}
+
 _AS_FIELDS, _AS_PICKLE = b"m", b"p"
 _LIGHT_VALUES = field_values(Light)
 _RECORDS = {"primary": LightColour, "secondary": LightColour, "lobe": Lobe, "flashing": Flashing,

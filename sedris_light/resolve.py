@@ -2,10 +2,10 @@
 from __future__ import annotations
 
 import colorsys
-from dataclasses import fields, replace
+from dataclasses import replace
 from typing import Container
 
-from .lights import Flashing, Light, LightColour, Lobe, Moving, Source, Strobing, field_values
+from .lights import LIGHT_FIELD_INDEX, Flashing, Light, LightColour, Lobe, Moving, Source, Strobing, field_values
 from .model import (AmbientColour, ColourIndex, ColourTableGroup, DiffuseColour, FlashingLightBehaviour,
                     InfiniteLight, InlineColour, LobeData, Location3D, MovingLightBehaviour, PrimitiveColour,
                     ReferenceVector, RotatingLightBehaviour, SpecularColour, SpotLight, StrobingLightBehaviour,
@@ -167,10 +167,9 @@ def to_earth(lights: list[Light], frame) -> list[Light]:
 
 
 # A light's fields in order (a record is rebuilt from them: dataclasses.replace costs twice as much a light).
-_LIGHT_NAMES = tuple(f.name for f in fields(Light))
 _LIGHT_FIELDS = field_values(Light)
 _ID, _POINTER, _POSITION, _LOCATION_AS_READ, _LOBE, _MOVING, _SOURCE = (
-    _LIGHT_NAMES.index(name) for name in ("id", "pointer", "position", "location_as_read", "lobe", "moving", "source"))
+    LIGHT_FIELD_INDEX[name] for name in ("id", "pointer", "position", "location_as_read", "lobe", "moving", "source"))
 
 
 class _Turned:

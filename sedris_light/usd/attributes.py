@@ -38,7 +38,7 @@ from typing import Any, Callable, Sequence
 
 from pxr import Gf, Sdf, Vt
 
-from ..lights import Light, Lobe, Source, light_fields
+from ..lights import LIGHT_FIELD_INDEX, Light, Lobe, Source, light_fields
 from . import photometry, placement
 from . import sources as source_prims
 from .errors import UsdExportError
@@ -523,10 +523,9 @@ def _own_rows(sections: int) -> tuple:
     return rows
 
 
-_LIGHT_NAMES = [f.name for f in dataclasses.fields(Light)]
 #: The Light fields only own attributes read (and the location as read, which the layouts author on each light).
-_OWN_FIELDS = tuple(_LIGHT_NAMES.index(name) for name in ("id", "pointer", "position", "location_as_read"))
-_LOBE, _SOURCE = _LIGHT_NAMES.index("lobe"), _LIGHT_NAMES.index("source")
+_OWN_FIELDS = tuple(LIGHT_FIELD_INDEX[name] for name in ("id", "pointer", "position", "location_as_read"))
+_LOBE, _SOURCE = LIGHT_FIELD_INDEX["lobe"], LIGHT_FIELD_INDEX["source"]
 _LOBE_SHARED = len(("horizontal_width", "vertical_width"))
 _SOURCE_OWN = tuple(i for i, f in enumerate(dataclasses.fields(Source))
                     if f.name in ("direction", "direction_as_read"))
