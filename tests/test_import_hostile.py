@@ -435,9 +435,11 @@ def test_the_default_cpu_limit_grows_with_the_lights_counted(tmp_path, monkeypat
     """The default CPU limit is a time guard: 120 s before the lights are counted, then 1 ms more a light; the
     allowance is what lets a stage through that a fixed limit of the same base stops."""
     from sedris_light.usd import sandbox
-    path = attacks.many_lights_usda(tmp_path / "many.usda", chunks=30)   # 30,000 lights: 10 s of CPU or so
-    monkeypatch.setattr(sandbox, "DEFAULT_CPU_LIMIT", 4.0)               # USD's start takes about 1 s
-    monkeypatch.setattr(sandbox, "CPU_PER_LIGHT", 5e-3)                  # 150 s more, once counted
-    assert len(import_stage(path)["objects"]) >= 30_000
-    with pytest.raises(UsdImportError, match="more CPU time than the limit of 4 s"):
-        import_stage(path, cpu_limit=4)
+    # 40,000 lights take 4.5 s of CPU on a fast spell of the 2-vCPU host (8 s on a slow one), over twice the base;
+    # USD's start takes under 1 s of it.
+    path = attacks.many_lights_usda(tmp_path / "many.usda", chunks=40)
+    monkeypatch.setattr(sandbox, "DEFAULT_CPU_LIMIT", 2.0)
+    monkeypatch.setattr(sandbox, "CPU_PER_LIGHT", 5e-3)                  # 200 s more, once counted
+    assert len(import_stage(path)["objects"]) >= 40_000
+    with pytest.raises(UsdImportError, match="more CPU time than the limit of 2 s"):
+        import_stage(path, cpu_limit=2)
