@@ -22,7 +22,7 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 from pxr import Gf, Sdf, Usd, UsdGeom, UsdLux
 
 from sedris_light.lights import Flashing, Light, LightColour, Lobe, Moving, Strobing, decode_light, encode_light
-from sedris_light.usd import LightGroup, placement, read_stage, write_stage
+from sedris_light.usd import LightGroup, LightSamples, placement, read_stage, write_stage
 from sedris_light.usd import tiles
 from sedris_light.usd.tiles import TiledGroup, export_stage, split_tiles, tiled_group, write_tiled_stage
 from test_usd_compact import random_scene
@@ -170,6 +170,41 @@ def test_random_scenes_compose_as_the_single_layer_stage(tmp_path_factory, scene
                                  samples=keyed if scene["samples"] else None, layout=scene["layout"],
                                  intensity=scene["intensity"], frame="enu" if scene["where"] == "enu" else "geocentric")
     assert_same_lights(single, root)
+
+
+def _signed_zeros(value) -> list[str]:
+    """The -0.0s of a value as lights_of gives it (floats as hex)."""
+    if isinstance(value, tuple):
+        return [z for v in value for z in _signed_zeros(v)]
+    return [value] if value == "-0x0.0p+0" else []
+
+
+def test_a_zero_s_sign_does_not_hang_on_the_lights_written_before_it(tmp_path):
+    """USD's crate writer keeps one copy of equal vectors and arrays, and -0.0 equals 0.0: a later light's (-0, 1, 0)
+    would read back as an earlier light's (0, 1, 0) in one layer, and keep its sign in a tile of its own. Zeros in
+    vectors, quaternions and arrays are written unsigned (sedris_light.usd.values), so one layer and tiles, .usda and
+    .usdc, compose alike; a scalar keeps its sign, which the crate keeps too."""
+    def light(i, zero):
+        return Light(id=f"z{i}", pointer=f"/objects/{i}", position=(float(i), zero, zero),
+                     directional_class="Pyramid_Directional_Light",
+                     lobe=Lobe(0.3, 0.2, (zero, 1.0, zero), (zero, zero, 1.0)), use_full_intensity=False,
+                     minimum_colour_intensity=0.0, invisible_behind=False,
+                     primary=LightColour((1.0, zero, zero), 1.0), secondary=None, candela_value=zero)
+    lights = [light(i, 0.0 if i % 2 == 0 else -0.0) for i in range(4)]
+    samples = {(0, i): LightSamples([0.5], [0.0 if i % 2 == 0 else -0.0], [1.0], ["primary"]) for i in range(4)}
+    group = LightGroup("g", LSR, lights)
+    composed = []
+    for suffix in (".usdc", ".usda"):
+        folder = tmp_path / suffix[1:]
+        folder.mkdir()
+        single, root, _ = write_both(folder, [group], suffix=suffix, tile_size=1, samples=samples)
+        composed += [lights_of(single), lights_of(root)]
+    assert all(c == composed[0] for c in composed[1:])
+    for key, (_, _, _, attributes, world) in composed[0].items():
+        signed = {name for name, value in attributes.items() if _signed_zeros(value[4])}
+        # Only the scalar: the odd lights' candela value, -0.0 as given.
+        assert signed == ({"sedris:lrp:candelaValue"} if int(key[1][1:]) % 2 else set()), key
+        assert not _signed_zeros(world)
 
 
 def _unit(v):

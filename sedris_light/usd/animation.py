@@ -31,7 +31,7 @@ import re
 from dataclasses import dataclass
 from typing import Callable, Iterable, Sequence
 
-from pxr import Gf, Sdf
+from pxr import Sdf
 
 from ..behaviours import timing
 from ..lights import Flashing, Light, Moving, Strobing
@@ -39,6 +39,7 @@ from .errors import UsdExportError, UsdImportError
 from .frames import LocalFrame
 from .placement import quaternion_product
 from .schema import LIGHT_ATTRIBUTES
+from .values import quatd, quatf, vec3d, vec3f
 
 TIME_CODES_PER_SECOND = 24.0
 #: The default span ends at the largest delay + period of the stage's lights, but no later than this (seconds).
@@ -84,7 +85,7 @@ def attributes(light: Light) -> list[tuple[str, Sdf.ValueTypeName, object]]:
     if light.moving is not None:
         m = light.moving
         out += [("sedris:moving:speed", _T.Double, m.speed), ("sedris:moving:delay", _T.Double, m.delay),
-                ("sedris:moving:direction", _T.Vector3d, Gf.Vec3d(*m.read_direction))]
+                ("sedris:moving:direction", _T.Vector3d, vec3d(m.read_direction))]
     if light.twinkling:
         out.append(("sedris:twinkling", _T.Bool, True))
     return out
@@ -383,7 +384,7 @@ def _author_orient(prim_spec, light, start, end, base_orient, max_samples, notes
         notes.append(f"light {light.source_id!r} turns more than {max_samples // SAMPLES_PER_TURN} times over the "
                      "time span: its orientation is sampled once a frame (exact at whole time codes only)")
     spec = _attribute(prim_spec, ORIENT, _T.Quatd)
-    quatf = spec.typeName == _T.Quatf
+    to_usd = quatf if spec.typeName == _T.Quatf else quatd
     layer = prim_spec.layer
     path = spec.path
     previous = None
@@ -393,8 +394,7 @@ def _author_orient(prim_spec, light, start, end, base_orient, max_samples, notes
         if previous is not None and sum(a * b for a, b in zip(q, previous)) < 0.0:
             q = (-q[0], -q[1], -q[2], -q[3])
         previous = q
-        value = Gf.Quatf(q[0], Gf.Vec3f(q[1], q[2], q[3])) if quatf else Gf.Quatd(q[0], q[1], q[2], q[3])
-        layer.SetTimeSample(path, time_code(t), value)
+        layer.SetTimeSample(path, time_code(t), to_usd(q))
 
 
 def translation_at(light: Light, t: float, base_translate: Sequence[float]) -> tuple[float, float, float]:
@@ -420,8 +420,8 @@ def _author_translate(prim_spec, light, start, end, base_translate, frame=None) 
         times.append(light.moving.delay)
     times.append(end)
     spec = _attribute(prim_spec, TRANSLATE, _T.Double3)
-    vec = Gf.Vec3f if spec.typeName == _T.Float3 else Gf.Vec3d
+    vec = vec3f if spec.typeName == _T.Float3 else vec3d
     layer = prim_spec.layer
     for t in times:
         value = translation_at(light, t, base_translate) if frame is None else translation_in_frame(light, t, frame)
-        layer.SetTimeSample(spec.path, time_code(t), vec(*value))
+        layer.SetTimeSample(spec.path, time_code(t), vec(value))

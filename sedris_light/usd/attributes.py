@@ -36,7 +36,7 @@ import pickle
 from dataclasses import dataclass
 from typing import Any, Callable, Sequence
 
-from pxr import Gf, Sdf, Vt
+from pxr import Sdf, Vt
 
 from ..lights import LIGHT_FIELD_INDEX, Light, Lobe, Source, light_fields
 from . import photometry, placement
@@ -44,32 +44,17 @@ from . import sources as source_prims
 from .errors import UsdExportError
 from .frames import LocalFrame
 from .schema import ATTRIBUTE_TYPES, COLOUR_SOURCES, LIGHT_API
+from .values import double_array, quatd, vec3d, vec3f
 
 SHARED, OWN, TYPICAL = 0, 1, 2
 
 
-def _vec3d(value):
-    return Gf.Vec3d(value[0], value[1], value[2])
-
-
-def _vec3f(value):
-    return Gf.Vec3f(value[0], value[1], value[2])
-
-
-def _quatd(value):
-    return Gf.Quatd(value[0], value[1], value[2], value[3])
-
-
-def _double_array(value):
-    return Vt.DoubleArray.FromNumpy(value)
-
-
 #: How a plain Python value becomes what ``Sdf.AttributeSpec.default`` takes, per value type. Converting
-#: explicitly is exact (the same rounding as USD's own conversion) and several times faster than letting the
-#: bindings match a tuple against every overload. Types not listed take the Python value as it is.
+#: explicitly is exact (the same rounding as USD's own conversion, with zeros unsigned: :mod:`.values`) and several
+#: times faster than letting the bindings match a tuple against every overload. Types not listed take the Python value as it is.
 _TO_USD: dict[str, Callable[[Any], Any]] = {
-    "double3": _vec3d, "vector3d": _vec3d, "color3d": _vec3d, "color3f": _vec3f, "quatd": _quatd,
-    "asset": Sdf.AssetPath, "token[]": Vt.TokenArray, "double[]": _double_array,
+    "double3": vec3d, "vector3d": vec3d, "color3d": vec3d, "color3f": vec3f,
+    "quatd": quatd, "asset": Sdf.AssetPath, "token[]": Vt.TokenArray, "double[]": double_array,
 }
 
 

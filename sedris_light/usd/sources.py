@@ -31,12 +31,13 @@ from __future__ import annotations
 import math
 from typing import Any, Callable, Sequence
 
-from pxr import Gf, Sdf, Vt
+from pxr import Sdf, Vt
 
 from ..lights import Light
 from . import placement
 from .errors import UsdImportError
 from .schema import LIGHT_API, SOURCE_ATTRIBUTES  # noqa: F401  (the table lives with the others)
+from .values import quatd, vec3d
 
 INFINITE, POSITIONAL, SPOT = "Infinite_Light", "Positional_Light", "Spot_Light"
 SOURCE_CLASSES = (INFINITE, POSITIONAL, SPOT)
@@ -130,8 +131,8 @@ def placement_attributes(light: Light, translate: Sequence[float]) -> list[Attri
     ``xformOp:orient`` (quatd) and ``xformOpOrder``."""
     w, x, y, z = orientation(light)
     return [
-        (_TRANSLATE, _T.Double3, Gf.Vec3d(*translate), _VARYING),
-        (_ORIENT, _T.Quatd, Gf.Quatd(w, x, y, z), _VARYING),
+        (_TRANSLATE, _T.Double3, vec3d(translate), _VARYING),
+        (_ORIENT, _T.Quatd, quatd((w, x, y, z)), _VARYING),
         ("xformOpOrder", _T.TokenArray, Vt.TokenArray([_TRANSLATE, _ORIENT]), _UNIFORM),
     ]
 

@@ -76,6 +76,7 @@ from .naming import LIGHTS_PER_CHUNK, UniqueNames, chunk_name
 from .writer import (EARTH_FIXED, FORMAT, LAYOUTS, SUFFIXES, WORLD, LightGroup, StageSummary,
                      _as_group, _author_group, _authored_intensity, _common_srf, check_options, _CompactLayout,
                      _FlatLayout, _keep_exact_location, author_layer)
+from .values import vec3f
 
 #: ``tiles="auto"`` tiles a stage of more lights than this; one layer holds up to this many well.
 AUTO_THRESHOLD = 100_000
@@ -966,8 +967,7 @@ def _float3(values, towards: float):
         if (towards < 0 and float(f) > v) or (towards > 0 and float(f) < v):
             f = np.nextafter(f, np.float32(towards))
         out.append(float(f))
-    from pxr import Gf
-    return Gf.Vec3f(*out)
+    return vec3f(out)
 
 
 def _export(layer: Sdf.Layer, tmp: Path, target: Path) -> None:

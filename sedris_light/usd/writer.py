@@ -56,7 +56,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Iterable, Mapping, Sequence, Union
 
-from pxr import Gf, Sdf, Tf, Vt
+from pxr import Sdf, Tf, Vt
 from pydantic import ValidationError
 
 from .. import atomic
@@ -74,6 +74,7 @@ from .frames import (ENU_TOKEN, FRAME, FRAME_HEIGHT, FRAME_LATITUDE, FRAME_LONGI
 from .naming import LIGHTS_PER_CHUNK, TYPES_ROOT, UniqueNames, chunk_name, type_name
 from . import photometry
 from .schema import EARTH_FIXED_SRFS, GEOGRAPHIC_SRFS, SRF_PARAMETER_ATTRIBUTES, SRFS, TRANSMITTAL_API
+from .values import matrix3d, vec3d
 
 FORMAT = "sedris-light/1"
 SUFFIXES = (".usda", ".usdc")
@@ -338,8 +339,8 @@ def _author_group(world: Sdf.PrimSpec, name: str, group: LightGroup, origin: tup
         latitude, longitude, height = local.site()
         for attribute, type_name, value in (
                 (FRAME, _T.Token, ENU_TOKEN),
-                (FRAME_ORIGIN, _T.Double3, Gf.Vec3d(*local.origin)),
-                (FRAME_ROTATION, _T.Matrix3d, Gf.Matrix3d(*(v for row in local.rotation for v in row))),
+                (FRAME_ORIGIN, _T.Double3, vec3d(local.origin)),
+                (FRAME_ROTATION, _T.Matrix3d, matrix3d(local.rotation)),
                 (FRAME_LATITUDE, _T.Double, latitude), (FRAME_LONGITUDE, _T.Double, longitude),
                 (FRAME_HEIGHT, _T.Double, height)):
             Sdf.AttributeSpec(spec, attribute, type_name, _VARYING, True).default = value
@@ -428,7 +429,7 @@ def _keep_exact_location(layer: Sdf.Layer, path: Sdf.Path, light: Light, local: 
     translate = next(value for attribute, value in attributes.own if attribute.name == _TRANSLATE)
     if not local.restores(light.position, translate):
         spec = Sdf.AttributeSpec(layer.GetPrimAtPath(path), GEOCENTRIC_LOCATION, _T.Double3, _VARYING, True)
-        spec.default = Gf.Vec3d(*light.position)
+        spec.default = vec3d(light.position)
 
 
 def _authored_intensity(light: Light, where: Where) -> float:
@@ -447,7 +448,7 @@ class _FlatLayout:
         prim.SetInfo("apiSchemas", _schema_list(self._schemas, attributes.api_schemas))
         author(prim, in_table_order(attributes))
         if light.location_as_read is not None:
-            _location_spec(prim).default = Gf.Vec3d(*light.location_as_read)
+            _location_spec(prim).default = vec3d(light.location_as_read)
         return prim.path
 
     def finish(self) -> None:
@@ -500,7 +501,7 @@ class _CompactLayout:
             if kind.located is None:
                 kind.located = self._located(kind, attributes)
             template = kind.located
-            template.location.default = Gf.Vec3d(*light.location_as_read)
+            template.location.default = vec3d(light.location_as_read)
         for spec, (attribute, value) in zip(template.own, attributes.own):
             convert = attribute.to_usd
             spec.default = value if convert is None else convert(value)
