@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import math
 import os
 import signal
 import subprocess
@@ -431,15 +432,28 @@ def test_the_childs_status_line_is_found_from_the_end_whatever_its_length(data, 
     assert got == ((newline + 1, stripped[newline + 1:]) if newline >= 0 else (-1, b""))
 
 
+_COUNTING_CPU = """
+import resource, sys
+from sedris_light.usd.reader import StageReader
+StageReader(sys.argv[1], max_lights=10**7)
+usage = resource.getrusage(resource.RUSAGE_SELF)
+print(usage.ru_utime + usage.ru_stime)
+"""
+
+
 def test_the_default_cpu_limit_grows_with_the_lights_counted(tmp_path, monkeypatch):
     """The default CPU limit is a time guard: 120 s before the lights are counted, then 1 ms more a light; the
     allowance is what lets a stage through that a fixed limit of the same base stops."""
     from sedris_light.usd import sandbox
-    # 40,000 lights take 4.5 s of CPU on a fast spell of the 2-vCPU host (8 s on a slow one), over twice the base;
-    # USD's start takes under 1 s of it.
+    # The base sits between what the sandbox spends up to the count (Python, USD, the stage opened and its lights
+    # counted: measured here, in a process of the same work, since the host's speed moves by half within an hour)
+    # and the whole import, about three times that for these 40,000 lights.
     path = attacks.many_lights_usda(tmp_path / "many.usda", chunks=40)
-    monkeypatch.setattr(sandbox, "DEFAULT_CPU_LIMIT", 2.0)
+    counting = float(subprocess.run([sys.executable, "-c", _COUNTING_CPU, str(path)], capture_output=True,
+                                    text=True, check=True).stdout)
+    base = math.ceil(counting * 1.5)
+    monkeypatch.setattr(sandbox, "DEFAULT_CPU_LIMIT", float(base))
     monkeypatch.setattr(sandbox, "CPU_PER_LIGHT", 5e-3)                  # 200 s more, once counted
     assert len(import_stage(path)["objects"]) >= 40_000
-    with pytest.raises(UsdImportError, match="more CPU time than the limit of 2 s"):
-        import_stage(path, cpu_limit=2)
+    with pytest.raises(UsdImportError, match=f"more CPU time than the limit of {base} s"):
+        import_stage(path, cpu_limit=base)
