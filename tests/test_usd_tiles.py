@@ -24,9 +24,9 @@ from pxr import Gf, Sdf, Usd, UsdGeom, UsdLux
 from sedris_light.lights import Flashing, Light, LightColour, Lobe, Moving, Strobing, decode_light, encode_light
 from sedris_light.usd import LightGroup, LightSamples, placement, read_stage, write_stage
 from sedris_light.usd import tiles
-from sedris_light.usd.tiles import TiledGroup, export_stage, split_tiles, tiled_group, write_tiled_stage
+from sedris_light.usd.tiles import export_stage, split_tiles, tiled_group, write_tiled_stage
 from test_usd_compact import random_scene
-from test_usd_helpers import GEOCENTRIC, LSR, assert_valid, validation_errors, varied_lights
+from test_usd_helpers import GEOCENTRIC, LSR, assert_valid, varied_lights
 
 api = pytest.importorskip("sedris_light.api")
 SAMPLES = Path(__file__).resolve().parents[1] / "samples"
@@ -144,16 +144,43 @@ SCENES = st.fixed_dictionaries({
     "layout": st.sampled_from(["compact", "compact", "flat"]),
     "intensity": st.sampled_from(["photometric", "relative"]),
     "samples": st.booleans(),
+    "animated": st.booleans(),
 })
 
 
-@settings(max_examples=14, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+def _random_behaviour(rng: random.Random, light: Light) -> Light:
+    """The light with a random time behaviour or two (or none): periods, delays and durations of either sign of
+    zero, turns both ways, motion along any direction."""
+    def time():
+        return rng.choice([0.0, -0.0, 0.25, rng.uniform(0.0, 30.0)])
+    changes = {}
+    pick = rng.randrange(6)
+    if pick == 0:
+        period = rng.choice([0.5, 1.0, rng.uniform(0.1, 10.0)])
+        changes["flashing"] = Flashing(period, time(), rng.uniform(0.0, period))
+    elif pick == 1:
+        changes["strobing"] = Strobing(rng.choice([0.0, 0.5, rng.uniform(0.1, 5.0)]), time())
+    elif pick == 2:
+        direction = [rng.choice([0.0, -0.0, rng.gauss(0, 1)]) for _ in range(3)]
+        if not any(direction):
+            direction[rng.randrange(3)] = -1.0
+        changes["moving"] = Moving(rng.choice([0.0, 2.0, rng.uniform(0.0, 300.0)]), time(), _unit(direction))
+    if light.lobe is not None and rng.random() < 0.4:
+        changes["rotating_period"] = rng.choice([-4.0, 2.5, rng.uniform(-60.0, 60.0) or 1.0])
+    return dataclasses.replace(light, **changes)
+
+
+#: ``SEDRIS_TILES_SCENES=500 python -m pytest tests/test_usd_tiles.py -k random_scenes`` hunts longer, on demand.
+@settings(max_examples=int(os.environ.get("SEDRIS_TILES_SCENES", "14")), deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(scene=SCENES)
 def test_random_scenes_compose_as_the_single_layer_stage(tmp_path_factory, scene):
     tmp_path = tmp_path_factory.mktemp("scene")
     srf = LSR if scene["where"] == "local" else GEOCENTRIC
     lights, samples, _ = random_scene(scene["seed"], count=scene["count"], srf=srf)
     rng = random.Random(scene["seed"])
+    if scene["animated"]:
+        lights = [_random_behaviour(rng, light) for light in lights]
     if srf == GEOCENTRIC and rng.random() < 0.5:  # sites tens of km apart, in one ENU frame or their own origins
         lights = [dataclasses.replace(light, position=(light.position[0] - 30000.0 * (i % 2), *light.position[1:]))
                   for i, light in enumerate(lights)]
@@ -474,7 +501,7 @@ def test_import_refuses_what_leaves_the_tile_folder(tmp_path, case):
         first.unlink()
         first.symlink_to(outside)
     elif case == "reference":
-        _tampered(root, 'kind = "component"', f'kind = "component"\n            references = @./elsewhere.usda@')
+        _tampered(root, 'kind = "component"', 'kind = "component"\n            references = @./elsewhere.usda@')
     elif case == "inside-a-tile":
         _tampered(root, "float3[] extentsHint", 'float3[] extentsHint')
         root.write_text(root.read_text().replace('float3[] extentsHint', 'over "Lights_0000"\n{\nover "x"\n{\n'
