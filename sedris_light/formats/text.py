@@ -184,13 +184,12 @@ class TextStream:
         return self._count_to(offset)
 
     def _count_to(self, offset: int) -> tuple[int, int]:
-        lines, last, at = 0, -1, 0
+        lines, last = 0, -1
         for piece_start, piece in self.pieces(0, offset):
             lines += piece.count("\n")
             newline = piece.rfind("\n")
             if newline >= 0:
                 last = piece_start + newline
-            at = piece_start + len(piece)
         return lines + 1, offset - (last + 1) + 1
 
     # -- the past

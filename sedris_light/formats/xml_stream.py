@@ -18,7 +18,6 @@ stream knows only once the parent has ended: steps above the unit are completed 
 """
 from __future__ import annotations
 
-import re
 from typing import Any
 
 from lxml import etree

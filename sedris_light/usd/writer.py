@@ -337,24 +337,24 @@ def _author_group(world: Sdf.PrimSpec, name: str, group: LightGroup, origin: tup
     if local is not None:
         # No transform: the site is the stage's origin. The frame is recorded exactly, for import.
         latitude, longitude, height = local.site()
-        for attribute, type_name, value in (
+        for attribute, value_type, value in (
                 (FRAME, _T.Token, ENU_TOKEN),
                 (FRAME_ORIGIN, _T.Double3, vec3d(local.origin)),
                 (FRAME_ROTATION, _T.Matrix3d, matrix3d(local.rotation)),
                 (FRAME_LATITUDE, _T.Double, latitude), (FRAME_LONGITUDE, _T.Double, longitude),
                 (FRAME_HEIGHT, _T.Double, height)):
-            Sdf.AttributeSpec(spec, attribute, type_name, _VARYING, True).default = value
+            Sdf.AttributeSpec(spec, attribute, value_type, _VARYING, True).default = value
     elif group.srf in EARTH_FIXED:
         Sdf.AttributeSpec(spec, _TRANSLATE, _T.Double3, _VARYING, False).default = origin
         Sdf.AttributeSpec(spec, "xformOpOrder", _T.TokenArray, _UNIFORM, False).default = _TRANSLATE_ONLY
     if group.srf in GEOGRAPHIC_SRFS:
         # The SRF and its parameters, for import to write the transmittal back in them (SPEC 5).
         Sdf.AttributeSpec(spec, "sedris:srf", _T.Token, _VARYING, True).default = group.srf
-        for parameter, attribute, type_name in SRF_PARAMETER_ATTRIBUTES:
+        for parameter, attribute, kind in SRF_PARAMETER_ATTRIBUTES:
             if parameter in group.srf_parameters:
                 value = group.srf_parameters[parameter]
-                Sdf.AttributeSpec(spec, attribute, getattr(_T, type_name.capitalize()), _VARYING, True).default = \
-                    int(value) if type_name == "int" else float(value) if type_name == "double" else str(value)
+                Sdf.AttributeSpec(spec, attribute, getattr(_T, kind.capitalize()), _VARYING, True).default = \
+                    int(value) if kind == "int" else float(value) if kind == "double" else str(value)
     return spec
 
 
