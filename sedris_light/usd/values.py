@@ -39,7 +39,3 @@ def matrix3d(rows: Sequence[Sequence[float]]) -> Gf.Matrix3d:
 
 def double_array(values) -> Vt.DoubleArray:
     return Vt.DoubleArray.FromNumpy(np.asarray(values, dtype=np.float64) + 0.0)
-
-
-def vec3f_array(values: Sequence[Sequence[float]]) -> Vt.Vec3fArray:
-    return Vt.Vec3fArray([vec3f(v) for v in values])
